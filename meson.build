@@ -27,6 +27,7 @@ endif
 
 gimp_dep = dependency('gimp-2.0', version : '>=2.10', required : get_option('plugin'))
 if gimp_dep.found()
+  subdir('ui')
   subdir('plugin')
 endif
 

@@ -22,28 +22,11 @@
 #include "fur/lights.hpp"
 #include "fur/quick_render.hpp"
 #include "fur/render.hpp"
+#include "bench_scene.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// A textured, side-lit ellipsoid on a textured background, covering about half the frame.
-void photo_like(int size, fur::Image& rgb, fur::Image& mask) {
-  rgb = fur::Image(size, size, 3);
-  mask = fur::Image(size, size, 1);
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const float u = (x + 0.5f - 0.5f * size) / (0.42f * size), v = (y + 0.5f - 0.5f * size) / (0.38f * size);
-      const float r2 = u * u + v * v, noise = 0.05f * std::sin(x * 0.7f) * std::cos(y * 0.9f);
-      const bool inside = r2 < 1.0f;
-      const float z = inside ? std::sqrt(1.0f - r2) : 0.0f;
-      const float lit = 0.15f + 0.85f * std::max(0.0f, -0.6f * u - 0.3f * v + 0.7f * z);
-      const float sky = y < size / 2 ? 0.9f : 0.3f;  // a bright sky above, darker ground
-      for (int c = 0; c < 3; ++c)
-        rgb.at(x, y, c) = inside ? (0.55f + noise) * lit * (1.0f - 0.15f * c) : sky * (0.8f + 0.1f * c) + noise;
-      mask.at(x, y) = inside ? 1.0f : 0.0f;
-    }
-}
 
 struct Timings {
   std::map<std::string, double> stage_seconds;
@@ -57,25 +40,9 @@ struct Timings {
   }
 };
 
-int g_lighting_model = 0;
-
-// The standard scene's settings: 64 lights from the image plus a test light.
-fur::Settings standard_settings() {
-  fur::Settings settings;
-  settings.shade.lighting_model = g_lighting_model;
-  // hair_density is per unit area (shorter edge = 1): 500,000 strands on the
-  // ellipsoid's ~0.5 of the frame (the view-normal factor thins the rim).
-  settings.grow.hair_density = 1.1e6f;
-  settings.render.samples = 16;
-  settings.light.light_count = 64;
-  settings.light.test_light = true;
-  settings.light.test_light_x = 0.5f, settings.light.test_light_y = 0.5f, settings.light.test_light_z = -1.0f;
-  return settings;
-}
-
 void run(const char* name, int size, const fur::Settings& settings) {
   fur::Image rgb, mask;
-  photo_like(size, rgb, mask);
+  fur::bench::photo_like(size, rgb, mask);
   Timings t;
   fur::Progress progress([&](std::string_view stage, double) { if (stage != t.current) t.on(stage); }, nullptr);
   const auto start = Clock::now();
@@ -108,11 +75,13 @@ void run(const char* name, int size, const fur::Settings& settings) {
 // based model (2).
 int main(int argc, char** argv) {
   const std::string only = argc > 1 ? argv[1] : "";
-  g_lighting_model = argc > 2 ? std::atoi(argv[2]) : 0;
+  const int lighting_model = argc > 2 ? std::atoi(argv[2]) : 0;
   // The preview is the dialog's quick render of the standard look: a tenth of
   // the strands (50,000 at 512 x 512), one sample a pixel, 8 lights.
   if (only.empty() || only == "preview")
-    run("preview scene", 512, fur::quick_render_settings(standard_settings(), 0.1f));
-  if (only.empty() || only == "standard") run("standard scene", 1024, standard_settings());
+    run("preview scene", fur::bench::kPreviewSize,
+        fur::quick_render_settings(fur::bench::standard_settings(lighting_model), 0.1f));
+  if (only.empty() || only == "standard")
+    run("standard scene", 1024, fur::bench::standard_settings(lighting_model));
   return 0;
 }

@@ -19,6 +19,12 @@ bench_render = executable('bench_render', files('bench_render.cpp'),
   dependencies : [fur_dep])
 benchmark('render', bench_render, timeout : 900)
 
+# The live preview's latency, from a change of a setting to its first frame:
+# `build/bench/bench_preview [CHANGES]`.
+bench_preview = executable('bench_preview', files('bench_preview.cpp'),
+  dependencies : [fur_dep])
+benchmark('preview', bench_preview, timeout : 900)
+
 # The GIMP plug-in's own overhead on a 12-megapixel image, in gimp-console:
 # `bench/bench_plugin.sh build/plugin/fur`.
 if gimp_dep.found()

@@ -24,8 +24,9 @@ ObjectArguments object_arguments_from(const GimpParam* params) {
 }
 
 // The last values as bytes for gimp_set_data start with the preset and the
-// settings, each ended by a NUL; plug-in-fur's go on with its four map IDs
-// and its depth flag as 32-bit integers.
+// settings, each ended by a NUL; plug-in-fur's go on with its depth flag as a
+// 32-bit integer. Only what does not depend on the image is kept: the maps
+// are items of one image and are chosen again in the dialog.
 std::vector<char> serialize_strings(const ObjectArguments& a) {
   std::vector<char> bytes(a.preset.begin(), a.preset.end());
   bytes.push_back('\0');
@@ -48,12 +49,10 @@ const char* deserialize_strings(const char* begin, const char* end, ObjectArgume
 
 std::vector<char> serialize(const FurArguments& a) {
   std::vector<char> bytes = serialize_strings(a);
-  for (std::int32_t value : {a.density_channel, a.length_channel, a.direction_layer, a.color_layer,
-                             std::int32_t(a.add_depth_channel)}) {
-    char raw[sizeof value];
-    std::memcpy(raw, &value, sizeof value);
-    bytes.insert(bytes.end(), raw, raw + sizeof value);
-  }
+  const std::int32_t flag = a.add_depth_channel;
+  char raw[sizeof flag];
+  std::memcpy(raw, &flag, sizeof flag);
+  bytes.insert(bytes.end(), raw, raw + sizeof flag);
   return bytes;
 }
 
@@ -62,14 +61,10 @@ bool deserialize(const std::vector<char>& bytes, FurArguments& a) {
   const char* end = bytes.data() + bytes.size();
   FurArguments read;
   const char* rest = deserialize_strings(bytes.data(), end, read);
-  std::int32_t values[5];
-  if (!rest || static_cast<std::size_t>(end - rest) != sizeof values) return false;
-  std::memcpy(values, rest, sizeof values);
-  read.density_channel = values[0];
-  read.length_channel = values[1];
-  read.direction_layer = values[2];
-  read.color_layer = values[3];
-  read.add_depth_channel = values[4] != 0;
+  std::int32_t flag = 0;
+  if (!rest || static_cast<std::size_t>(end - rest) != sizeof flag) return false;
+  std::memcpy(&flag, rest, sizeof flag);
+  read.add_depth_channel = flag != 0;
   a = read;
   return true;
 }
@@ -79,11 +74,6 @@ std::vector<char> stored_data(const char* procedure) {
   std::vector<char> bytes(static_cast<std::size_t>(std::max(size, 0)));
   if (size > 0 && !gimp_get_data(procedure, bytes.data())) bytes.clear();
   return bytes;
-}
-
-// The maps of the last run may belong to an image closed since, or to another one.
-gint32 if_in_image(gint32 item, gint32 image) {
-  return item > 0 && gimp_item_is_valid(item) && gimp_item_get_image(item) == image ? item : kNoItem;
 }
 
 }  // namespace
@@ -106,8 +96,6 @@ FurArguments last_arguments(gint32 image, gint32 drawable) {
   if (!bytes.empty()) deserialize(bytes, a);
   a.image = image;
   a.drawable = drawable;
-  for (gint32* map : {&a.density_channel, &a.length_channel, &a.direction_layer, &a.color_layer})
-    *map = if_in_image(*map, image);
   return a;
 }
 

@@ -32,7 +32,8 @@ struct FurArguments : ObjectArguments {
 std::optional<FurArguments> arguments_from_params(int count, const GimpParam* params);
 
 // The arguments of the last interactive run (defaults when there was none)
-// applied to `image` and `drawable`.
+// applied to `image` and `drawable`: its preset, settings and depth flag, no
+// maps (they belong to the image they were painted in).
 FurArguments last_arguments(gint32 image, gint32 drawable);
 
 // Keeps the arguments for "Repeat" and the next interactive run.

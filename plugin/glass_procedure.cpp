@@ -25,8 +25,9 @@ std::string glass_help_text() {
          "It adds the result as a new layer \"Glass\" above the layer: the image's size, in the "
          "image's precision, its alpha the object mask. Nothing else in the image changes, and "
          "the whole run is one undo step.\n\n"
-         "Non-interactive runs take only their arguments. Interactive runs and \"Repeat\" reuse "
-         "the preset and settings of the last interactive run.\n\n"
+         "Non-interactive runs take only their arguments. Interactive runs open the dialog (live "
+         "preview, presets, the glass and shape settings) on the preset and settings of the last "
+         "interactive run; \"Repeat\" runs with those without the dialog.\n\n"
          "Of the settings table's other keys, those of the shape recovery apply here; the fur's "
          "and the file keys are ignored.\n\n" +
          settings_help();

@@ -6,6 +6,7 @@
 #include <libgimp/gimp.h>
 
 #include "arguments.hpp"
+#include "canvas_pixels.hpp"
 #include "fur/grow.hpp"
 #include "fur/image.hpp"
 #include "tool_wording.hpp"
@@ -32,6 +33,14 @@ gint32 photo_layer(const ObjectArguments& arguments, const ToolWording& wording)
 // Reads the photo of `layer` (from photo_layer) and the object mask. Throws
 // fur::Error for an image too large and for a missing object.
 ObjectInputs read_object_inputs(const ObjectArguments& arguments, gint32 layer, const ToolWording& wording);
+
+// plug-in-fur's painted maps and colour layer alone, the canvas's size.
+// Throws fur::Error for a map argument that is not an item of the image.
+struct MapInputs {
+  fur::FurMaps maps;
+  fur::Image color;  // 3 channels, linear light; empty when there is no colour layer
+};
+MapInputs read_map_inputs(const FurArguments& arguments, CanvasSize canvas);
 
 // The same and plug-in-fur's maps. Throws fur::Error also for a map argument
 // that is not an item of the image.

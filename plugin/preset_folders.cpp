@@ -1,5 +1,7 @@
 #include "preset_folders.hpp"
 
+#include <libgimp/gimp.h>
+
 #include <cstdlib>
 #include <string_view>
 #include <system_error>
@@ -28,8 +30,10 @@ fs::path executable_folder() {
 
 }  // namespace
 
+fs::path user_preset_folder() { return fs::path(gimp_directory()) / "fur" / "presets"; }
+
 std::vector<fs::path> preset_folders() {
-  std::vector<fs::path> folders;
+  std::vector<fs::path> folders{user_preset_folder()};
   if (const char* list = std::getenv("FUR_PRESETS")) add_search_path(folders, list);
   if (const fs::path folder = executable_folder(); !folder.empty()) folders.push_back(folder / "presets");
   folders.emplace_back(FUR_PRESETS_DIR);

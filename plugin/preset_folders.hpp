@@ -6,7 +6,12 @@
 
 namespace fur::plugin {
 
-// In order: the folders in $FUR_PRESETS (':'-separated), the folder "presets"
+// The user's own presets, saved from the dialog: fur/presets in the user's
+// GIMP folder (~/.config/GIMP/2.10/fur/presets).
+std::filesystem::path user_preset_folder();
+
+// In order: the user's own presets (so that a preset the user saved under a
+// shipped name wins), the folders in $FUR_PRESETS (':'-separated), the folder "presets"
 // beside the plug-in's executable (where `meson install` puts them for the
 // system and for the user's plug-in folder alike), and Fur's data folder
 // (datadir/fur/presets, shared with the fur command).

@@ -8,6 +8,7 @@
 #include "add_fur_to_image.hpp"
 #include "add_glass_to_image.hpp"
 #include "arguments.hpp"
+#include "dialogs.hpp"
 #include "fur/error.hpp"
 #include "procedure.hpp"
 
@@ -26,6 +27,18 @@ void set_success(gint32 layer, gint* count, GimpParam** values) {
   g_values[1].data.d_layer = layer;
   *count = 2;
   *values = g_values;
+}
+
+void set_status(GimpPDBStatusType status, gint* count, GimpParam** values) {
+  g_values[0].type = GIMP_PDB_STATUS;
+  g_values[0].data.d_status = status;
+  *count = 1;
+  *values = g_values;
+}
+
+bool has_display() {
+  const gchar* name = gimp_display_name();
+  return name && *name;
 }
 
 // GIMP 2.10's convention for a failure's message: a string after the status.
@@ -49,17 +62,18 @@ struct ProcedureRun {
   std::optional<Arguments> (*from_params)(int count, const GimpParam* params);
   Arguments (*last)(gint32 image, gint32 drawable);
   void (*store_last)(const Arguments& arguments);
+  bool (*dialog)(Arguments& arguments);  // false: the user cancelled
   gint32 (*add_layer)(const Arguments& arguments);
 };
 
 const ProcedureRun<FurArguments> kFurRun{kProcedureName, kArgumentCount,
                                          "a smaller image, a lower hair_density or fewer samples",
                                          arguments_from_params, last_arguments,
-                                         store_last_arguments, add_fur_to_image};
+                                         store_last_arguments, fur_dialog, add_fur_to_image};
 const ProcedureRun<GlassArguments> kGlassRun{kGlassProcedureName, kGlassArgumentCount,
                                              "a smaller image", glass_arguments_from_params,
                                              last_glass_arguments, store_last_glass_arguments,
-                                             add_glass_to_image};
+                                             glass_dialog, add_glass_to_image};
 
 template <typename Arguments>
 void run(const ProcedureRun<Arguments>& procedure, gint count, const GimpParam* params,
@@ -71,8 +85,7 @@ void run(const ProcedureRun<Arguments>& procedure, gint count, const GimpParam* 
     return;
   }
   const auto mode = static_cast<GimpRunMode>(params[kRunMode].data.d_int32);
-  // Interactive runs use the last values until the plug-in has its dialog.
-  const std::optional<Arguments> arguments =
+  std::optional<Arguments> arguments =
       mode == GIMP_RUN_NONINTERACTIVE
           ? procedure.from_params(count, params)
           : procedure.last(params[kImage].data.d_image, params[kDrawable].data.d_drawable);
@@ -85,6 +98,12 @@ void run(const ProcedureRun<Arguments>& procedure, gint count, const GimpParam* 
   }
 
   try {
+    // Without a display (gimp-console) an interactive run cannot show its
+    // dialog and takes the last values, as "Repeat" does.
+    if (mode == GIMP_RUN_INTERACTIVE && has_display() && !procedure.dialog(*arguments)) {
+      set_status(GIMP_PDB_CANCEL, return_count, return_values);
+      return;
+    }
     const gint32 layer = procedure.add_layer(*arguments);
     if (mode != GIMP_RUN_NONINTERACTIVE) gimp_displays_flush();
     if (mode == GIMP_RUN_INTERACTIVE) procedure.store_last(*arguments);

@@ -23,6 +23,9 @@ core_tests = {
   'relief' : files('core/test_relief.cpp'),
   'preset_library' : files('core/test_preset_library.cpp'),
   'add_fur' : files('core/test_add_fur.cpp', 'core/synthetic_scenes.cpp'),
+  'preview_session' : files('core/test_downsample.cpp', 'core/test_settings_equal.cpp',
+    'core/test_preview_session.cpp', 'core/test_preview_worker.cpp', 'core/preview_scene.cpp',
+    'core/synthetic_scenes.cpp'),
 }
 foreach name, sources : core_tests
   exe = executable('test_' + name, sources,
@@ -81,6 +84,14 @@ if gimp_dep.found()
     suite : 'gimp', protocol : 'gtest', timeout : 60)
 endif
 
+if gimp_dep.found()
+  # What the dialogs show, checked against the settings table (no GTK needed).
+  test('dialog_layout', executable('test_dialog_layout', files('ui/test_dialog_layout.cpp'),
+      include_directories : include_directories('../ui'),
+      link_with : fur_dialog_layout, dependencies : [fur_dep, gtest_dep]),
+    suite : 'ui', protocol : 'gtest', timeout : 60)
+endif
+
 if get_option('cli') and gimp_dep.found()
   plugin_bin = get_option('plugin_bin')
   if plugin_bin == ''
@@ -90,6 +101,7 @@ if get_option('cli') and gimp_dep.found()
       files('gimp/test_plugin_batch.cpp', 'gimp/test_plugin_errors.cpp',
         'gimp/test_plugin_matches_cli.cpp', 'gimp/test_plugin_undo.cpp',
         'gimp/test_plugin_cancel.cpp', 'gimp/test_plugin_run_modes.cpp', 'gimp/test_plugin_glass.cpp',
+        'gimp/test_plugin_dialog.cpp',
         'gimp/fur_scenario.cpp', 'gimp/exported_layer.cpp', 'gimp/gimp_batch.cpp',
         'gimp/gimp_process.cpp', 'gimp/virtual_display.cpp', 'cli/run_fur.cpp',
         'cli/gegl_environment.cpp', 'core/synthetic_scenes.cpp'),

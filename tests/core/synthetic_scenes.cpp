@@ -88,4 +88,13 @@ double pearson(const Image& a, const Image& b, const Image& mask) {
   return cov / std::sqrt(va * vb);
 }
 
+Settings few_strand_settings() {
+  Settings s;
+  s.grow.hair_density = 20000.0f;
+  s.render.samples = 2;
+  s.light.light_count = 2;
+  s.light.shadowmap_resolution = 256;
+  return s;
+}
+
 }  // namespace fur::test

@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include "fur/image.hpp"
+#include "fur/settings.hpp"
 
 namespace fur::test {
 
@@ -24,5 +25,9 @@ Scene render_diffuse(Shape shape, int size, glm::vec3 sun = glm::vec3(0.0f), flo
 
 // Pearson correlation of two planes over the pixels where mask > 0.5.
 double pearson(const Image& a, const Image& b, const Image& mask);
+
+// Few strands, two samples, two lights, small shadow maps: a whole job that
+// renders in a fraction of a second on the tests' small scenes.
+Settings few_strand_settings();
 
 }  // namespace fur::test

@@ -11,19 +11,10 @@
 namespace fur {
 namespace {
 
-Settings quick_settings() {
-  Settings s;
-  s.grow.hair_density = 20000.0f;
-  s.render.samples = 2;
-  s.light.light_count = 2;
-  s.light.shadowmap_resolution = 256;
-  return s;
-}
-
 struct Job {
   test::Scene scene = test::render_diffuse(test::Shape::sphere, 64, {-1, -0.5f, 0.6f});
   FurMaps maps;
-  Settings settings = quick_settings();
+  Settings settings = test::few_strand_settings();
   FurJob job{.photo = scene.rgb, .mask = scene.mask, .maps = maps, .settings = settings};
 };
 

@@ -151,5 +151,32 @@ TEST(SettingsString, ResolveValidatesTheResult) {
   EXPECT_THROW(resolve_settings("", "g_x=0; g_y=0; g_z=0", {}), Error);
 }
 
+TEST(SettingsDifference, NamesOnlyTheChangedKeysInTableOrder) {
+  Settings base, edited;
+  EXPECT_EQ(settings_difference(base, edited), "");
+  edited.grow.hair_length = 0.05f;
+  edited.render.samples = 4;
+  edited.light.intensity = 2.0f;  // auto in the base
+  edited.input.mask = "ignored.png";
+  EXPECT_EQ(settings_difference(base, edited), "intensity=2;hair_length=0.05;samples=4");
+  edited.light.intensity = base.light.intensity;  // NaN again: auto equals auto
+  EXPECT_EQ(settings_difference(base, edited), "hair_length=0.05;samples=4");
+}
+
+TEST(SettingsDifference, AppliedToTheBaseGivesTheEditedSettings) {
+  Settings base;
+  base.shade.lighting_model = 2;
+  base.grow.curl = 0.2f;
+  Settings edited = base;
+  edited.shade.melanin = 0.123456f;
+  edited.grow.curl = 0.0f;
+  edited.depth.l_hmax = 0.8f;
+  edited.shade.use_melanin = false;
+  Settings applied = base;
+  apply_settings_string(settings_difference(base, edited), applied);
+  EXPECT_EQ(settings_difference(edited, applied), "");
+  EXPECT_EQ(applied.shade.melanin, edited.shade.melanin);
+}
+
 }  // namespace
 }  // namespace fur

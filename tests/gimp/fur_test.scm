@@ -84,19 +84,27 @@
         (loop))))
 
 ; The bytes plug-in-fur keeps as its last values (plugin/arguments.cpp): the
-; preset and the settings, each ended by a 0, then the density, length,
-; direction and colour IDs and the depth flag as little-endian 32-bit integers.
-(define (fur-test-last-values preset settings ids-and-flag)
+; preset and the settings, each ended by a 0, then the depth flag as a
+; little-endian 32-bit integer.
+(define (fur-test-last-values preset settings depth-flag)
   (define (string-bytes s) (map char->integer (string->list s)))
   (define (int32-bytes n)
     (let ((u (if (< n 0) (+ n 4294967296) n)))
       (list (modulo u 256) (modulo (quotient u 256) 256)
             (modulo (quotient u 65536) 256) (quotient u 16777216))))
   (append (string-bytes preset) '(0) (string-bytes settings) '(0)
-          (apply append (map int32-bytes ids-and-flag))))
+          (int32-bytes depth-flag)))
 
 (define (fur-test-store-last-values bytes)
   (gimp-procedural-db-set-data "plug-in-fur" (length bytes) (list->vector bytes)))
 
-(define (fur-test-stored-last-values)
-  (vector->list (cadr (gimp-procedural-db-get-data "plug-in-fur"))))
+(define (fur-test-stored-last-values . procedure)
+  (vector->list (cadr (gimp-procedural-db-get-data (if (null? procedure) "plug-in-fur" (car procedure))))))
+
+; The settings string of PROCEDURE's stored last values (between the first two 0s).
+(define (fur-test-stored-settings procedure)
+  (let loop ((bytes (fur-test-stored-last-values procedure)) (zeros 0) (chars '()))
+    (cond ((null? bytes) (list->string (reverse chars)))
+          ((= (car bytes) 0) (if (= zeros 1) (list->string (reverse chars)) (loop (cdr bytes) 1 chars)))
+          ((= zeros 1) (loop (cdr bytes) 1 (cons (integer->char (car bytes)) chars)))
+          (else (loop (cdr bytes) 0 chars)))))

@@ -1,6 +1,7 @@
 // Run modes: "Repeat" (with-last-values) and interactive runs take the values
-// of the last interactive run (until the plug-in has its dialog, interactive
-// runs open no window); non-interactive runs take only their arguments.
+// of the last interactive run (in gimp-console, which has no display for the
+// dialog, an interactive run takes them as they are; test_plugin_dialog drives
+// the dialog); non-interactive runs take only their arguments.
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ std::string run_in_mode(const char* mode, const char* name, const std::string& p
                         const std::string& settings) {
   return "(let* ((image (fur-test-plain-image " + scheme_string(name) + "))\n"
          "       (layer (car (gimp-image-get-active-layer image)))\n"
-         "       (stored (fur-test-last-values \"\" " + scheme_string(kQuickSettings) + " '(-1 -1 -1 -1 1))))\n"
+         "       (stored (fur-test-last-values \"\" " + scheme_string(kQuickSettings) + " 1)))\n"
          "  (fur-test-store-last-values stored)\n"
          "  (gimp-image-select-ellipse image CHANNEL-OP-REPLACE 8 8 48 48)\n"
          "  (plug-in-fur " + mode + " image layer " + scheme_string(preset) + " " + scheme_string(settings) +
@@ -50,7 +51,7 @@ TEST_F(PluginRunModes, RepeatTakesTheLastValuesNotItsArguments) {
   EXPECT_EQ(run_->number("kept-repeat"), 1);
 }
 
-TEST_F(PluginRunModes, InteractiveRunWithoutADialogTakesAndKeepsTheLastValues) {
+TEST_F(PluginRunModes, InteractiveRunWithoutADisplayTakesAndKeepsTheLastValues) {
   ASSERT_TRUE(run_->has("done-interactive")) << run_->log;
   EXPECT_EQ(run_->number("layers-interactive"), 2);
   EXPECT_EQ(run_->number("channels-interactive"), 1);

@@ -43,6 +43,11 @@ void delete_user_preset(const std::filesystem::path& folder, std::string_view na
 // SettingsError naming the pair at fault.
 void apply_settings_string(std::string_view text, Settings& settings);
 
+// The settings string that turns `base` into `edited`: `key=value` for every
+// key but the file names whose value differs, ';'-separated, in the table's
+// order ("" when none differs). What a dialog stores on top of its preset.
+std::string settings_difference(const Settings& base, const Settings& edited);
+
 // Defaults, then the preset (none when empty), then the settings string;
 // validated. Throws fur::Error (SettingsError for a bad line or pair).
 Settings resolve_settings(std::string_view preset, std::string_view settings_string,

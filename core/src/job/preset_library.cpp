@@ -9,6 +9,7 @@
 #include "fur/atomic_file.hpp"
 #include "fur/error.hpp"
 #include "fur/preset.hpp"
+#include "fur/settings_table.hpp"
 
 namespace fur {
 namespace {
@@ -102,6 +103,18 @@ fs::path find_preset(std::string_view name_or_path, std::span<const fs::path> fo
 void apply_settings_string(std::string_view text, Settings& settings) {
   for (std::string_view pair : settings_pairs(text))
     apply_assignment(pair, "settings '" + std::string(pair) + "'", settings);
+}
+
+std::string settings_difference(const Settings& base, const Settings& edited) {
+  std::string text;
+  for (const SettingInfo& info : settings_table()) {
+    if (info.type == SettingType::text) continue;
+    const std::string value = format_setting(info, edited);
+    if (value == format_setting(info, base)) continue;
+    if (!text.empty()) text += ';';
+    text += std::string(info.key) + '=' + value;
+  }
+  return text;
 }
 
 Settings resolve_settings(std::string_view preset, std::string_view settings_string,

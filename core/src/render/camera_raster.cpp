@@ -167,6 +167,8 @@ void rasterise_strands(const StrandRibbons& ribbons, const DepthField& field, in
   for (int begin = 0; begin < count; begin += batch) {
     const int end = std::min(count, begin + batch);
     tbb::parallel_for(begin, end, [&](int tile) {
+      // Once cancelled, the rest of the batch is skipped: report() throws after it.
+      if (progress.cancelled()) return;
       TileRaster(ribbons, field, samples, seed, tile % bins.tiles_x(), tile / bins.tiles_x())
           .render(bins, tiles.local(), layer);
     });

@@ -104,7 +104,8 @@ BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settin
   for (std::size_t begin = 0; begin < count; begin += chunk) {
     const std::size_t end = std::min(count, begin + chunk);
     tbb::parallel_for(begin, end, [&](std::size_t s) {
-      shade_strand(scene, settings, *model, sampler, shadows, s, radiance);
+      // Once cancelled, the rest of the chunk is skipped: report() throws after it.
+      if (!progress.cancelled()) shade_strand(scene, settings, *model, sampler, shadows, s, radiance);
     });
     progress.report(kStage, static_cast<double>(end) / count);
   }

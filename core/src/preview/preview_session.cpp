@@ -1,0 +1,138 @@
+// The preview's frames: add_fur's stages on cached results, or one of the
+// looks that judge a stage on its own (relief, strands, glass).
+
+#include "fur/preview_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fur/error.hpp"
+#include "fur/glass.hpp"
+#include "fur/preset.hpp"
+#include "fur/quick_render.hpp"
+#include "fur/relief.hpp"
+#include "fur/render.hpp"
+#include "fur/strand_preview.hpp"
+#include "preview/encode_frame.hpp"
+#include "preview/stage_cache.hpp"
+
+namespace fur {
+namespace {
+
+// The photo with its own alpha as RGBA, so that fur over a transparent
+// background keeps it transparent around the fur.
+Image with_alpha(const PreviewInputs& inputs) {
+  if (inputs.alpha.empty()) return {};
+  if (!inputs.alpha.same_size(inputs.photo) || inputs.alpha.channels != 1 || inputs.photo.channels != 3)
+    throw Error("preview: the photo must be RGB and its alpha grey, of one size");
+  Image rgba(inputs.photo.width, inputs.photo.height, 4);
+  for (std::size_t i = 0; i < rgba.pixel_count(); ++i) {
+    for (int c = 0; c < 3; ++c) rgba.pixels[4 * i + c] = inputs.photo.pixels[3 * i + c];
+    rgba.pixels[4 * i + 3] = inputs.alpha.pixels[i];
+  }
+  return rgba;
+}
+
+// The fur's colour at each root, as add_fur picks it: the colour map, else
+// the photo's own colours (color_from_photo), else none.
+const Image* fur_colors(const PreviewInputs& inputs, const Settings& settings) {
+  if (!inputs.color.empty()) return &inputs.color;
+  return settings.shade.color_from_photo ? &inputs.photo : nullptr;
+}
+
+// The lights at `intensity` when it is set, as build_lights scales them
+// (never negative); auto leaves them at 1 for matching_intensity.
+LightSet lights_at_intensity(LightSet lights, const LightSettings& settings) {
+  if (settings.intensity_is_auto()) return lights;
+  const float intensity = std::isfinite(settings.intensity) && settings.intensity > 0.0f ? settings.intensity : 0.0f;
+  for (DirectionalLight& light : lights.lights) light.color *= intensity;
+  return lights;
+}
+
+// Lines a few pixels apart, so that a preview-sized picture shows where the
+// strands grow and which way they point rather than a solid mat of them.
+StrandPreviewStyle readable_strands(const Image& photo) {
+  StrandPreviewStyle style;
+  style.max_strands = std::max<std::size_t>(1000, photo.pixel_count() / 24);
+  return style;
+}
+
+}  // namespace
+
+// What the session keeps between calls: the stages' results, and the photo
+// with its alpha when it has one.
+struct PreviewSession::Cache {
+  explicit Cache(const PreviewInputs& inputs) : inputs(inputs), photo_with_alpha(with_alpha(inputs)) {}
+
+  // The linear picture of `view`, before encoding.
+  Image view_image(const Settings& settings, PreviewView view, PreviewPass pass, const Progress& progress);
+  Image fur_over_photo(const Settings& settings, PreviewPass pass, const Progress& progress);
+
+  // What fur and glass go over.
+  const Image& background() const { return inputs.alpha.empty() ? inputs.photo : photo_with_alpha; }
+
+  const PreviewInputs& inputs;
+  const Image photo_with_alpha;  // empty when the photo is opaque
+  StageCache stages;
+};
+
+Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView view, PreviewPass pass,
+                                        const Progress& progress) {
+  switch (view) {
+    case PreviewView::fur:
+      return fur_over_photo(settings, pass, progress);
+    case PreviewView::relief:
+      return render_relief(stages.depth(inputs, settings, progress));
+    case PreviewView::strands:
+      return draw_strand_preview(inputs.photo, stages.strands(inputs, settings, pass, progress),
+                                 readable_strands(inputs.photo));
+    case PreviewView::glass: {
+      const DepthField& field = stages.depth(inputs, settings, progress);
+      return layer_over(glass_layer(inputs.photo, inputs.mask, field.depth, settings.glass), background());
+    }
+  }
+  throw Error("preview: unknown view");
+}
+
+// add_fur followed by composite_result over the photo, on the cached stages.
+Image PreviewSession::Cache::fur_over_photo(const Settings& settings, PreviewPass pass, const Progress& progress) {
+  const DepthField& field = stages.depth(inputs, settings, progress);
+  const Strands& strands = stages.strands(inputs, settings, pass, progress);
+  LightSet lights = lights_at_intensity(stages.unit_lights(inputs, settings, pass), settings.light);
+  progress.check_cancel();
+  const RenderScene scene{field, strands, lights, fur_colors(inputs, settings)};
+  FurLayer layer = render_fur(scene, settings, progress);
+  if (settings.light.intensity_is_auto()) {
+    // Rendered at intensity 1; the lights scale to what matches the photo.
+    const float intensity = matching_intensity(layer, scene, settings);
+    scale_fur_color(layer, intensity);
+    for (DirectionalLight& light : lights.lights) light.color *= intensity;
+  }
+  progress.check_cancel();
+  return composite_over(layer, underlying_surface(background(), scene, settings));
+}
+
+PreviewFrame photo_frame(const PreviewInputs& inputs) {
+  const Image rgba = with_alpha(inputs);
+  const Image& photo = rgba.empty() ? inputs.photo : rgba;
+  return PreviewFrame{.width = photo.width, .height = photo.height, .rgba = encode_srgb8(photo)};
+}
+
+PreviewSession::PreviewSession(PreviewInputs inputs)
+    : inputs_(std::move(inputs)), cache_(std::make_unique<Cache>(inputs_)) {}
+
+PreviewSession::~PreviewSession() = default;
+
+PreviewFrame PreviewSession::render(const Settings& settings, PreviewView view, PreviewPass pass,
+                                    const Progress& progress) {
+  validate_settings(settings);
+  const Settings rendered =
+      pass == PreviewPass::quick ? quick_render_settings(settings, kPreviewStrandFraction) : settings;
+  progress.check_cancel();
+  const Image linear = cache_->view_image(rendered, view, pass, progress);
+  progress.check_cancel();
+  return PreviewFrame{.width = linear.width, .height = linear.height, .rgba = encode_srgb8(linear),
+                      .view = view, .pass = pass};
+}
+
+}  // namespace fur

@@ -1,0 +1,61 @@
+#include "preview/stage_cache.hpp"
+
+#include "fur/grow.hpp"
+#include "preview/settings_equal.hpp"
+
+namespace fur {
+namespace {
+
+// build_lights reads the light settings except the shadow maps' and the
+// intensity; those are made equal here so that changing them keeps the lights.
+Settings light_source_settings(const Settings& settings) {
+  Settings reads = settings;
+  const LightSettings defaults;
+  reads.light.intensity = defaults.intensity;
+  reads.light.shadowmap_resolution = defaults.shadowmap_resolution;
+  reads.light.deep_shadows = defaults.deep_shadows;
+  return reads;
+}
+
+}  // namespace
+
+const DepthField& StageCache::depth(const PreviewInputs& inputs, const Settings& settings,
+                                    const Progress& progress) {
+  if (depth_.value && same_group(depth_.made_for, settings, &Settings::depth)) return *depth_.value;
+  // Into a local first: a cancelled recovery leaves the cache as it was.
+  DepthField field = recover_depth(inputs.photo, inputs.mask, settings.depth, progress);
+  // Strands grown on the old depth stand on a surface that is gone.
+  quick_.strands.value.reset();
+  full_.strands.value.reset();
+  depth_.value = std::move(field);
+  depth_.made_for = settings;
+  return *depth_.value;
+}
+
+const LightSet& StageCache::unit_lights(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass) {
+  Entry<LightSet>& lights = entries(pass).lights;
+  const Settings reads = light_source_settings(settings);  // intensity auto: 1
+  if (lights.value && same_group(lights.made_for, reads, &Settings::light)) return *lights.value;
+  lights.value = build_lights(inputs.photo, reads.light);
+  lights.made_for = reads;
+  return *lights.value;
+}
+
+const Strands& StageCache::strands(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass,
+                                   const Progress& progress) {
+  const DepthField& field = depth(inputs, settings, progress);
+  Entry<Strands>& strands = entries(pass).strands;
+  if (strands.value && same_group(strands.made_for, settings, &Settings::grow) &&
+      strands.made_for.shade.fur_opacity == settings.shade.fur_opacity)
+    return *strands.value;
+  // The full pass's strands are freed before growing anew, so that the old
+  // and the new need not fit in memory together. The quick pass's, a tenth
+  // of them, stay until replaced: freed first, they made the shadows that
+  // follow 20 ms slower at 512 x 512 (fresh pages), a tenth of the frame.
+  if (pass == PreviewPass::full) strands.value.reset();
+  strands.value = grow_fur(field, inputs.maps, settings.grow, settings.shade.fur_opacity, progress);
+  strands.made_for = settings;
+  return *strands.value;
+}
+
+}  // namespace fur

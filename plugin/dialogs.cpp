@@ -1,0 +1,109 @@
+#include "dialogs.hpp"
+
+#include <libgimp/gimpui.h>
+
+#include <cmath>
+
+#include "canvas_pixels.hpp"
+#include "fur/error.hpp"
+#include "fur/preset_library.hpp"
+#include "job_inputs.hpp"
+#include "preset_folders.hpp"
+#include "settings_dialog.hpp"
+#include "stored_values.hpp"
+
+namespace fur::plugin {
+namespace {
+
+ui::PresetPlaces preset_places() { return {preset_folders(), user_preset_folder()}; }
+
+// The stored preset and settings, or the defaults when they no longer load
+// (a preset deleted since): the dialog then opens on the defaults.
+ui::DialogValues dialog_values(const ObjectArguments& arguments) {
+  ui::DialogValues values;
+  try {
+    values.settings = fur::resolve_settings(arguments.preset, arguments.settings, preset_folders());
+    values.preset = arguments.preset;
+  } catch (const fur::Error&) {
+  }
+  return values;
+}
+
+void take_dialog_values(const ui::DialogValues& values, ObjectArguments& arguments) {
+  const fur::Settings base = fur::resolve_settings(values.preset, "", preset_folders());
+  arguments.preset = values.preset;
+  arguments.settings = fur::settings_difference(base, values.settings);
+}
+
+// The canvas at the scale that shows `layer` `width` x `height` pixels large,
+// and where the layer starts in it.
+ui::PreviewSource preview_source(const fur::PreviewInputs& full, gint32 layer, int width, int height) {
+  const CanvasRect on_canvas = drawable_on_canvas(layer, {full.photo.width, full.photo.height});
+  const double scale = std::min(1.0, double(width) / gimp_drawable_width(layer));
+  const auto scaled = [scale](int v) { return std::max(1, static_cast<int>(std::lround(v * scale))); };
+  ui::PreviewSource source;
+  source.crop_x = static_cast<int>(std::lround(on_canvas.x * scale));
+  source.crop_y = static_cast<int>(std::lround(on_canvas.y * scale));
+  source.inputs = fur::downsample_inputs(full, std::min(full.photo.width, std::max(scaled(full.photo.width), source.crop_x + width)),
+                                         std::min(full.photo.height, std::max(scaled(full.photo.height), source.crop_y + height)));
+  return source;
+}
+
+// The photo, its alpha and the object, read once before the dialog opens
+// (so that a missing object is reported before any window), for the preview.
+fur::PreviewInputs object_preview_inputs(const ObjectArguments& arguments, gint32 layer, const ToolWording& wording) {
+  ObjectInputs in = read_object_inputs(arguments, layer, wording);
+  fur::PreviewInputs full;
+  const CanvasSize canvas{in.photo.width, in.photo.height};
+  full.alpha = gimp_drawable_has_alpha(layer) ? read_map(layer, Components::alpha, canvas) : fur::Image{};
+  full.photo = std::move(in.photo);
+  full.mask = std::move(in.mask);
+  return full;
+}
+
+}  // namespace
+
+bool fur_dialog(FurArguments& arguments) {
+  gimp_ui_init("fur", FALSE);
+  const gint32 layer = photo_layer(arguments, kFurWording);
+  fur::PreviewInputs full = object_preview_inputs(arguments, layer, kFurWording);
+  ui::FurDialogValues values;
+  static_cast<ui::DialogValues&>(values) = dialog_values(arguments);
+  values.maps = {arguments.density_channel, arguments.length_channel, arguments.direction_layer,
+                 arguments.color_layer, arguments.add_depth_channel};
+
+  // The maps are read again when the user picks others.
+  const auto read = [&](const ui::MapChoices& maps, int width, int height) {
+    FurArguments with_maps = arguments;
+    with_maps.density_channel = maps.density_channel;
+    with_maps.length_channel = maps.length_channel;
+    with_maps.direction_layer = maps.direction_layer;
+    with_maps.color_layer = maps.color_layer;
+    MapInputs read = read_map_inputs(with_maps, {full.photo.width, full.photo.height});
+    full.maps = std::move(read.maps);
+    full.color = std::move(read.color);
+    return preview_source(full, layer, width, height);
+  };
+  if (!ui::run_fur_dialog(arguments.image, layer, preset_places(), values, read)) return false;
+
+  take_dialog_values(values, arguments);
+  arguments.density_channel = values.maps.density_channel;
+  arguments.length_channel = values.maps.length_channel;
+  arguments.direction_layer = values.maps.direction_layer;
+  arguments.color_layer = values.maps.color_layer;
+  arguments.add_depth_channel = values.maps.add_depth_channel;
+  return true;
+}
+
+bool glass_dialog(GlassArguments& arguments) {
+  gimp_ui_init("fur", FALSE);
+  const gint32 layer = photo_layer(arguments, kGlassWording);
+  const fur::PreviewInputs full = object_preview_inputs(arguments, layer, kGlassWording);
+  ui::DialogValues values = dialog_values(arguments);
+  const auto read = [&](int width, int height) { return preview_source(full, layer, width, height); };
+  if (!ui::run_glass_dialog(layer, preset_places(), values, read)) return false;
+  take_dialog_values(values, arguments);
+  return true;
+}
+
+}  // namespace fur::plugin

@@ -1,0 +1,91 @@
+#include "map_pickers.hpp"
+
+#include <libgimp/gimpui.h>
+
+#include <memory>
+
+namespace fur::ui {
+namespace {
+
+struct Pickers {
+  gint32 image;
+  MapChoices& choices;
+  std::function<void()> on_change;
+};
+
+struct Picker {
+  Pickers* pickers;
+  gint32* item;
+};
+
+gboolean in_image(gint32 image, gint32, gpointer data) {
+  return image == static_cast<Pickers*>(data)->image;
+}
+
+void picked(GtkWidget* combo, Picker* picker) {
+  gint value = kNoMap;
+  if (!gimp_int_combo_box_get_active(GIMP_INT_COMBO_BOX(combo), &value) || value == *picker->item) return;
+  *picker->item = value;
+  if (picker->pickers->on_change) picker->pickers->on_change();
+}
+
+void add_picker(GtkTable* table, int row, const char* label, const char* tip, bool channel,
+                gint32& item, Pickers* pickers) {
+  GtkWidget* combo = channel ? gimp_channel_combo_box_new(in_image, pickers)
+                             : gimp_layer_combo_box_new(in_image, pickers);
+  gimp_int_combo_box_prepend(GIMP_INT_COMBO_BOX(combo), GIMP_INT_STORE_VALUE, kNoMap,
+                             GIMP_INT_STORE_LABEL, "None", -1);
+  if (!gimp_int_combo_box_set_active(GIMP_INT_COMBO_BOX(combo), item)) {
+    item = kNoMap;
+    gimp_int_combo_box_set_active(GIMP_INT_COMBO_BOX(combo), kNoMap);
+  }
+  gimp_help_set_help_data(combo, tip, nullptr);
+  gimp_table_attach_aligned(table, 0, row, label, 0.0, 0.5, combo, 1, FALSE);
+  auto* picker = new Picker{pickers, &item};
+  g_signal_connect_data(combo, "changed", G_CALLBACK(picked), picker,
+                        [](gpointer data, GClosure*) { delete static_cast<Picker*>(data); },
+                        GConnectFlags(0));
+}
+
+void depth_toggled(GtkToggleButton* button, Pickers* pickers) {
+  pickers->choices.add_depth_channel = gtk_toggle_button_get_active(button);
+}
+
+}  // namespace
+
+GtkWidget* map_pickers_page(gint32 image, MapChoices& choices, std::function<void()> on_change) {
+  auto* pickers = new Pickers{image, choices, std::move(on_change)};
+  GtkWidget* box = gtk_vbox_new(FALSE, 12);
+  gtk_container_set_border_width(GTK_CONTAINER(box), 12);
+  g_object_set_data_full(G_OBJECT(box), "fur-map-pickers", pickers,
+                         [](gpointer data) { delete static_cast<Pickers*>(data); });
+
+  GtkWidget* frame = gimp_frame_new("Painted maps");
+  GtkWidget* table = gtk_table_new(4, 2, FALSE);
+  gtk_table_set_col_spacings(GTK_TABLE(table), 6);
+  gtk_table_set_row_spacings(GTK_TABLE(table), 4);
+  gtk_container_add(GTK_CONTAINER(frame), table);
+  add_picker(GTK_TABLE(table), 0, "Density:",
+             "A channel painted with the fur's density: white = full density, black = no fur", true,
+             choices.density_channel, pickers);
+  add_picker(GTK_TABLE(table), 1, "Length:", "A channel that scales the strands' length (white = full length)",
+             true, choices.length_channel, pickers);
+  add_picker(GTK_TABLE(table), 2, "Direction:",
+             "A layer that combs the fur: red above 50% combs right, below left; green above 50% up, "
+             "below down; mid-grey leaves it as styled",
+             false, choices.direction_layer, pickers);
+  add_picker(GTK_TABLE(table), 3, "Colour:", "A layer that sets the fur's colour at each root", false,
+             choices.color_layer, pickers);
+  gtk_box_pack_start(GTK_BOX(box), frame, FALSE, FALSE, 0);
+
+  GtkWidget* depth = gtk_check_button_new_with_label("Also add the fur's depth as a channel");
+  gimp_help_set_help_data(depth, "A channel \"Fur depth\" (white = the highest fur, black = none) to mask with",
+                          nullptr);
+  gtk_toggle_button_set_active(GTK_TOGGLE_BUTTON(depth), choices.add_depth_channel);
+  g_signal_connect(depth, "toggled", G_CALLBACK(depth_toggled), pickers);
+  gtk_box_pack_start(GTK_BOX(box), depth, FALSE, FALSE, 0);
+  gtk_widget_show_all(box);
+  return box;
+}
+
+}  // namespace fur::ui

@@ -1,0 +1,39 @@
+#pragma once
+// The dialogs of the two procedures: Filters > Render > Fur... and Glass...
+// Each shows the live preview beside the preset row and the settings
+// notebook (and, for fur, the painted maps); Reset goes back to the
+// defaults; OK returns what the user chose for the full render.
+
+#include <libgimp/gimp.h>
+
+#include <functional>
+#include <string>
+
+#include "fur/settings.hpp"
+#include "live_preview.hpp"
+#include "map_pickers.hpp"
+#include "preset_menu.hpp"
+
+namespace fur::ui {
+
+// What a dialog edits; it opens with these values and, on OK, holds the user's.
+struct DialogValues {
+  std::string preset;     // the preset chosen in the menu, "" for the defaults
+  fur::Settings settings; // the preset's settings with the user's changes
+};
+
+struct FurDialogValues : DialogValues {
+  MapChoices maps;
+};
+
+// The preview's source for the given maps.
+using ReadFurPreview = std::function<PreviewSource(const MapChoices& maps, int width, int height)>;
+
+// Run the dialog for `drawable` of `image`; true for OK, false for Cancel or
+// a closed window. Needs gimp_ui_init first.
+bool run_fur_dialog(gint32 image, gint32 drawable, const PresetPlaces& presets, FurDialogValues& values,
+                    ReadFurPreview read_preview);
+bool run_glass_dialog(gint32 drawable, const PresetPlaces& presets, DialogValues& values,
+                      ReadPreviewSource read_preview);
+
+}  // namespace fur::ui
