@@ -108,3 +108,10 @@
           ((= (car bytes) 0) (if (= zeros 1) (list->string (reverse chars)) (loop (cdr bytes) 1 chars)))
           ((= zeros 1) (loop (cdr bytes) 1 (cons (integer->char (car bytes)) chars)))
           (else (loop (cdr bytes) 0 chars)))))
+
+; The preset of PROCEDURE's stored last values (up to the first 0).
+(define (fur-test-stored-preset procedure)
+  (let loop ((bytes (fur-test-stored-last-values procedure)) (chars '()))
+    (if (or (null? bytes) (= (car bytes) 0))
+        (list->string (reverse chars))
+        (loop (cdr bytes) (cons (integer->char (car bytes)) chars)))))

@@ -1,9 +1,9 @@
 // The dialogs in GIMP with its interface (under Xvfb), as a user meets
 // them: Filters > Render > Fur... (and Glass...) opens the dialog, whose live
 // preview shows the fur (the glass) over the photo; switching the preview off
-// shows the photo without it. The tests then type a new value for a setting,
-// press OK and find the new layer, rendered with that value, and the value
-// among the stored last values. The screenshots are kept as
+// shows the photo without it. The tests then pick a preset (fur), type a new
+// value for a setting, press OK and find the new layer, rendered with that
+// value, and the preset and the value among the stored last values. The screenshots are kept as
 // plugin_dialog.png and glass_dialog.png in the test's working folder, to be
 // looked at.
 
@@ -56,6 +56,7 @@ std::string dialog_batch(const std::filesystem::path& photo, const char* procedu
          "    (fur-test-report \"layers\" (car (gimp-image-get-layers image)))\n"
          "    (fur-test-report \"top-name\" (car (gimp-item-get-name top)))\n"
          "    (fur-test-export image top " + scheme_string(dir.file("top.tif").string()) + "))\n"
+         "  (fur-test-report \"stored-preset\" (fur-test-stored-preset " + name + "))\n"
          "  (fur-test-report \"stored-settings\" (fur-test-stored-settings " + name + "))\n"
          "  (fur-test-done \"dialog\"))";
 }
@@ -179,6 +180,14 @@ class OpenDialog {
     return differing_pixels(with, without);
   }
 
+  // Picks the preset menu's next entry (Alt+S, Down: the first shipped
+  // preset after "Defaults").
+  bool next_preset() {
+    const bool picked = desk_->press(window_, "alt+s Down");
+    std::this_thread::sleep_for(1s);
+    return picked;
+  }
+
   // Types `value` into the slider that `mnemonic` reaches, then presses OK
   // and waits for the batch to go on to its end.
   GimpRun set_and_accept(const std::string& mnemonic, const std::string& value) {
@@ -199,21 +208,25 @@ class OpenDialog {
   std::string window_;
 };
 
-TEST(PluginDialog, PreviewShowsFurAndOkRendersTheChangedSetting) {
+TEST(PluginDialog, PreviewShowsFurAndOkRendersThePresetWithTheChangedSetting) {
   OpenDialog dialog("plug-in-fur", "Fur", kDialogSettings);
   ASSERT_FALSE(dialog.window().empty()) << "no dialog \"Fur\" appeared\n" << file_text(dialog.log());
   // The fur covers about a third of the 256x256 preview; the status text
   // that changes with it is a few hundred pixels.
   EXPECT_GT(dialog.preview_difference("plugin_dialog.png"), 5000) << "the preview shows no fur";
 
-  // Alt+L reaches "Length" on the first page.
+  // The first shipped preset (black-mink, in name order), then Alt+L
+  // reaches "Length" on the first page.
+  ASSERT_TRUE(dialog.next_preset());
   const GimpRun run = dialog.set_and_accept("alt+l", "0.08");
   ASSERT_TRUE(run.has("done-dialog")) << run.log;
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.number("layers"), 2);
   EXPECT_EQ(run.fact("top-name"), "Fur");
-  EXPECT_NE(run.fact("stored-settings").find("hair_length=0.08"), std::string::npos)
-      << run.fact("stored-settings");
+  // Kept as the preset and what differs from it: the preset replaced the
+  // settings the dialog opened with.
+  EXPECT_EQ(run.fact("stored-preset"), "black-mink");
+  EXPECT_EQ(run.fact("stored-settings"), "hair_length=0.08");
   // Strands of 0.08 x 256 = 20 pixels hang well past where the default
   // 0.03 (8 pixels) reaches.
   EXPECT_GT(fur_reach(read_exported_layer(dialog.dir().file("top.tif"))), 12);
