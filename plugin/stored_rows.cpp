@@ -41,6 +41,27 @@ void send_strip(GeglBuffer* buffer, const StoredLayout& layout, const std::vecto
   }
 }
 
+// GEGL keeps every tile it fetched or was given in its cache: for a pass that
+// visits each tile once, that is only fresh memory to fault in, page by page,
+// which took as long as the transfer itself (a float photo of 12 megapixels
+// read in 0.56 s with the cache, 0.26 s without; writing dense 8-bit fur took
+// 7,200 page faults and 0.14 s of the plug-in's time with it, 4 and 0.09 s
+// without). With no cache while reading or writing, each tile's memory is
+// reused for the next, and a written tile goes to GIMP when it is released.
+class NoTileCache {
+ public:
+  NoTileCache() {
+    g_object_get(gegl_config(), "tile-cache-size", &size_, nullptr);
+    g_object_set(gegl_config(), "tile-cache-size", guint64(0), nullptr);
+  }
+  ~NoTileCache() { g_object_set(gegl_config(), "tile-cache-size", size_, nullptr); }
+  NoTileCache(const NoTileCache&) = delete;
+  NoTileCache& operator=(const NoTileCache&) = delete;
+
+ private:
+  guint64 size_ = 0;
+};
+
 }  // namespace
 
 void read_stored_rows(gint32 drawable, const StoredLayout& layout, CanvasSize canvas,
@@ -51,6 +72,7 @@ void read_stored_rows(gint32 drawable, const StoredLayout& layout, CanvasSize ca
   gimp_drawable_offsets(drawable, &offset_x, &offset_y);
   const std::size_t row_bytes = layout.bytes_per_pixel() * on_canvas.width;
   std::vector<std::byte> strip(row_bytes * kTileSize);
+  const NoTileCache no_cache;
   GeglBuffer* buffer = gimp_drawable_get_buffer(drawable);
   for (int top = on_canvas.y; top < on_canvas.y + on_canvas.height; top += kTileSize) {
     const int rows = std::min(kTileSize, on_canvas.y + on_canvas.height - top);
@@ -66,6 +88,7 @@ void write_new_drawable(gint32 drawable, const StoredLayout& layout, const Store
   const int width = gimp_drawable_width(drawable), height = gimp_drawable_height(drawable);
   const std::size_t row_bytes = layout.bytes_per_pixel() * width;
   std::vector<std::byte> strip(row_bytes * kTileSize);
+  const NoTileCache no_cache;
   GeglBuffer* buffer = gimp_drawable_get_buffer(drawable);
   for (int top = 0; top < height; top += kTileSize) {
     const int rows = std::min(kTileSize, height - top);
