@@ -157,7 +157,9 @@ void add_slider(GtkTable* table, int row, const SettingControl& layout, Control&
                                                         : (upper - lower) / 10.0;
   const std::string tip = tooltip_of(info);
   double value = value_of(info, c.settings());
-  if (std::isnan(value)) value = 0.5 * (lower + upper);  // auto: any value to start from
+  // Auto: unchecking it starts from 1, the thesis's neutral intensity (and,
+  // for the highlight start, the top of the range: no reduction).
+  if (std::isnan(value)) value = std::clamp(1.0, lower, upper);
   c.adjustment = gimp_scale_entry_new(table, 0, row, std::string(layout.label).c_str(), kScaleWidth,
                                       kSpinChars, value, lower, upper, step, page,
                                       digits_for(info, lower, upper), !own_range, info.min, info.max,
