@@ -35,6 +35,13 @@ void take_dialog_values(const ui::DialogValues& values, ObjectArguments& argumen
   arguments.settings = fur::settings_difference(base, values.settings);
 }
 
+void take_maps(const ui::MapChoices& maps, FurArguments& arguments) {
+  arguments.density_channel = maps.density_channel;
+  arguments.length_channel = maps.length_channel;
+  arguments.direction_layer = maps.direction_layer;
+  arguments.color_layer = maps.color_layer;
+}
+
 // The canvas at the scale that shows `layer` `width` x `height` pixels large,
 // and where the layer starts in it.
 ui::PreviewSource preview_source(const fur::PreviewInputs& full, gint32 layer, int width, int height) {
@@ -75,10 +82,7 @@ bool fur_dialog(FurArguments& arguments) {
   // The maps are read again when the user picks others.
   const auto read = [&](const ui::MapChoices& maps, int width, int height) {
     FurArguments with_maps = arguments;
-    with_maps.density_channel = maps.density_channel;
-    with_maps.length_channel = maps.length_channel;
-    with_maps.direction_layer = maps.direction_layer;
-    with_maps.color_layer = maps.color_layer;
+    take_maps(maps, with_maps);
     MapInputs read = read_map_inputs(with_maps, {full.photo.width, full.photo.height});
     full.maps = std::move(read.maps);
     full.color = std::move(read.color);
@@ -87,10 +91,7 @@ bool fur_dialog(FurArguments& arguments) {
   if (!ui::run_fur_dialog(arguments.image, layer, preset_places(), values, read)) return false;
 
   take_dialog_values(values, arguments);
-  arguments.density_channel = values.maps.density_channel;
-  arguments.length_channel = values.maps.length_channel;
-  arguments.direction_layer = values.maps.direction_layer;
-  arguments.color_layer = values.maps.color_layer;
+  take_maps(values.maps, arguments);
   arguments.add_depth_channel = values.maps.add_depth_channel;
   return true;
 }

@@ -65,29 +65,37 @@ ObjectInputs read_object_inputs(const ObjectArguments& a, gint32 layer, const To
   return inputs;
 }
 
-MapInputs read_map_inputs(const FurArguments& a, CanvasSize canvas) {
-  // Every argument is checked before the first pixel is read.
-  const std::optional<gint32> density = map_item(a.density_channel, a.image, "density-channel");
-  const std::optional<gint32> length = map_item(a.length_channel, a.image, "length-channel");
-  const std::optional<gint32> direction = map_item(a.direction_layer, a.image, "direction-layer");
-  const std::optional<gint32> color = map_item(a.color_layer, a.image, "color-layer");
+namespace {
+
+// The map arguments that name an item, checked.
+struct MapItems {
+  std::optional<gint32> density, length, direction, color;
+};
+
+MapItems map_items(const FurArguments& a) {
+  return {map_item(a.density_channel, a.image, "density-channel"),
+          map_item(a.length_channel, a.image, "length-channel"),
+          map_item(a.direction_layer, a.image, "direction-layer"),
+          map_item(a.color_layer, a.image, "color-layer")};
+}
+
+MapInputs read_maps(const MapItems& items, CanvasSize canvas) {
   MapInputs inputs;
-  if (density) inputs.maps.density = read_map(*density, Components::colour, canvas);
-  if (length) inputs.maps.length = read_map(*length, Components::colour, canvas);
-  if (direction) inputs.maps.direction = as_rgb(read_map(*direction, Components::colour, canvas));
-  if (color) inputs.color = read_linear_rgb(*color, fur::Image(canvas.width, canvas.height, 3));
+  if (items.density) inputs.maps.density = read_map(*items.density, Components::colour, canvas);
+  if (items.length) inputs.maps.length = read_map(*items.length, Components::colour, canvas);
+  if (items.direction) inputs.maps.direction = as_rgb(read_map(*items.direction, Components::colour, canvas));
+  if (items.color) inputs.color = read_linear_rgb(*items.color, fur::Image(canvas.width, canvas.height, 3));
   return inputs;
 }
 
+}  // namespace
+
+MapInputs read_map_inputs(const FurArguments& a, CanvasSize canvas) { return read_maps(map_items(a), canvas); }
+
 JobInputs read_job_inputs(const FurArguments& a, gint32 layer) {
-  // The maps' arguments are checked before the first pixel is read.
-  for (const auto& [item, argument] : {std::pair{a.density_channel, "density-channel"},
-                                       {a.length_channel, "length-channel"},
-                                       {a.direction_layer, "direction-layer"},
-                                       {a.color_layer, "color-layer"}})
-    map_item(item, a.image, argument);
+  const MapItems items = map_items(a);  // every argument is checked before the first pixel is read
   ObjectInputs object = read_object_inputs(a, layer, kFurWording);
-  MapInputs maps = read_map_inputs(a, {object.photo.width, object.photo.height});
+  MapInputs maps = read_maps(items, {object.photo.width, object.photo.height});
   return JobInputs{std::move(object.photo), std::move(object.mask), std::move(maps.maps), std::move(maps.color)};
 }
 

@@ -20,20 +20,18 @@ namespace {
 GimpParam g_values[2];
 std::string g_message;
 
-void set_success(gint32 layer, gint* count, GimpParam** values) {
-  g_values[0].type = GIMP_PDB_STATUS;
-  g_values[0].data.d_status = GIMP_PDB_SUCCESS;
-  g_values[1].type = GIMP_PDB_LAYER;
-  g_values[1].data.d_layer = layer;
-  *count = 2;
-  *values = g_values;
-}
-
 void set_status(GimpPDBStatusType status, gint* count, GimpParam** values) {
   g_values[0].type = GIMP_PDB_STATUS;
   g_values[0].data.d_status = status;
   *count = 1;
   *values = g_values;
+}
+
+void set_success(gint32 layer, gint* count, GimpParam** values) {
+  set_status(GIMP_PDB_SUCCESS, count, values);
+  g_values[1].type = GIMP_PDB_LAYER;
+  g_values[1].data.d_layer = layer;
+  *count = 2;
 }
 
 bool has_display() {
@@ -44,12 +42,10 @@ bool has_display() {
 // GIMP 2.10's convention for a failure's message: a string after the status.
 void set_failure(GimpPDBStatusType status, std::string message, gint* count, GimpParam** values) {
   g_message = std::move(message);
-  g_values[0].type = GIMP_PDB_STATUS;
-  g_values[0].data.d_status = status;
+  set_status(status, count, values);
   g_values[1].type = GIMP_PDB_STRING;
   g_values[1].data.d_string = const_cast<gchar*>(g_message.c_str());
   *count = 2;
-  *values = g_values;
 }
 
 // What tells the two procedures' runs apart; the run modes, the errors and

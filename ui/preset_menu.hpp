@@ -32,6 +32,7 @@ class PresetMenu {
 
   GtkWidget* widget() const { return box_; }
   const std::string& chosen() const { return chosen_; }
+  const PresetPlaces& places() const { return places_; }
   // Shows `name` as chosen without loading it ("" for the defaults).
   void show_chosen(const std::string& name);
 

@@ -33,8 +33,7 @@ class SettingsDialog {
         preview_(drawable, spec.views, std::move(read_preview)),
         panel_(spec.tabs, values.settings, [this] { preview_.show(values_.settings); }),
         presets_(presets, values.preset, [this](const std::string& name) { load_preset(name); },
-                 [this]() -> const fur::Settings& { return values_.settings; }),
-        places_(presets) {
+                 [this]() -> const fur::Settings& { return values_.settings; }) {
     dialog_ = gimp_dialog_new(spec.title, spec.role, nullptr, GtkDialogFlags(0), gimp_standard_help_func,
                               spec.role, "_Reset", kResponseReset, "_Cancel", GTK_RESPONSE_CANCEL, "_OK",
                               GTK_RESPONSE_OK, nullptr);
@@ -88,7 +87,7 @@ class SettingsDialog {
  private:
   void load_preset(const std::string& name) {
     try {
-      values_.settings = fur::resolve_settings(name, "", places_.folders);
+      values_.settings = fur::resolve_settings(name, "", presets_.places().folders);
     } catch (const fur::Error& e) {
       g_message("Fur could not load the preset: %s", e.what());
       return;
@@ -108,7 +107,6 @@ class SettingsDialog {
   LivePreview preview_;
   SettingsPanel panel_;
   PresetMenu presets_;
-  PresetPlaces places_;
   GtkWidget* dialog_ = nullptr;
   GtkWidget* notebook_ = nullptr;
 };

@@ -266,22 +266,6 @@ std::vector<DirectionalLight> lights_toward_camera(int count) {
   return lights;
 }
 
-// Every light's transmittance at every point of every strand; returns the mean.
-double shade_all_points(const Strands& strands, const FurShadows& shadows) {
-  std::vector<double> per_strand(strands.strand_count(), 0.0);
-  tbb::parallel_for(std::size_t(0), strands.strand_count(), [&](std::size_t s) {
-    float sum = 0.0f;
-    for (int k = 0; k < strands.points_per_strand(); ++k) {
-      const glm::vec3 p(strands.points[strands.first_point(s) + k]);
-      for (std::size_t l = 0; l < shadows.light_count(); ++l) sum += shadows.transmittance(l, p);
-    }
-    per_strand[s] = sum;
-  });
-  double total = 0.0;
-  for (double v : per_strand) total += v;
-  return total / (double(strands.points.size()) * shadows.light_count());
-}
-
 TEST(FurShadows, FurOnHemisphereDarkensTowardTheRoots) {
   const Strands fur = furry_hemisphere(256, 90.0f, 20000, 8, 2.0f);
   const FurShadows shadows(fur, hemisphere_field(256, 90.0f), kFromCamera, 512, true);

@@ -40,6 +40,18 @@ struct FurResult {
 // strands for memory) and fur::Cancelled when `progress` is cancelled.
 FurResult add_fur(const FurJob& job, const Progress& progress = {});
 
+// The fur's colour at each root as add_fur picks it: the colour map, else
+// the photo's own colours (color_from_photo), else none (fur_diffuse_r/g/b).
+const Image* fur_colors(const Image& photo, const Image* color_map, const Settings& settings);
+
+// render_fur of `scene`, whose lights are `lights` at light_intensity; with
+// `intensity` auto, the layer and `lights` are then brightened or darkened
+// together to match the photo (matching_intensity), so that the surface
+// under sparse fur is lit alike. `found`, when given, receives the factor
+// (1 when the intensity is set).
+FurLayer render_matched(const RenderScene& scene, LightSet& lights, const Settings& settings,
+                        const Progress& progress, float* found = nullptr);
+
 // The furry photo: the fur layer over `background` (3 channels, linear, the
 // photo's size), with the surface under sparse fur as the settings say
 // (paint_over_underlying).

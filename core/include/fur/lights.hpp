@@ -58,4 +58,11 @@ struct LightSet {
 LightSet build_lights(const Image& linear_rgb, const LightSettings& settings,
                       const Image* probe = nullptr);
 
+// The factor build_lights applies: `intensity`, or 1 when it is auto (and 0
+// for a value that is not a positive number).
+float light_intensity(const LightSettings& settings);
+
+// Every light's colour times `factor`.
+void scale_lights(LightSet& lights, float factor);
+
 }  // namespace fur

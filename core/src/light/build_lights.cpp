@@ -61,10 +61,17 @@ LightSet build_lights(const Image& linear_rgb, const LightSettings& settings, co
   if (probe && !probe->empty()) set.lights = image_lights(ProbeMap(*probe), settings);
   else if (!linear_rgb.empty()) set.lights = image_lights(HemisphereMap(linear_rgb), settings);
   if (settings.test_light) set.lights.push_back(test_light(settings));
-  // Auto intensity is found once the fur is rendered (matching_intensity): 1 until then.
-  const float intensity = settings.intensity_is_auto() ? 1.0f : clean_factor(settings.intensity);
-  for (DirectionalLight& light : set.lights) light.color *= intensity;
+  scale_lights(set, light_intensity(settings));
   return set;
+}
+
+float light_intensity(const LightSettings& settings) {
+  // Auto intensity is found once the fur is rendered (matching_intensity): 1 until then.
+  return settings.intensity_is_auto() ? 1.0f : clean_factor(settings.intensity);
+}
+
+void scale_lights(LightSet& lights, float factor) {
+  for (DirectionalLight& light : lights.lights) light.color *= factor;
 }
 
 }  // namespace fur

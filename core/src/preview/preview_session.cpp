@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fur/add_fur.hpp"
 #include "fur/error.hpp"
 #include "fur/glass.hpp"
 #include "fur/preset.hpp"
@@ -31,22 +32,6 @@ Image with_alpha(const PreviewInputs& inputs) {
     rgba.pixels[4 * i + 3] = inputs.alpha.pixels[i];
   }
   return rgba;
-}
-
-// The fur's colour at each root, as add_fur picks it: the colour map, else
-// the photo's own colours (color_from_photo), else none.
-const Image* fur_colors(const PreviewInputs& inputs, const Settings& settings) {
-  if (!inputs.color.empty()) return &inputs.color;
-  return settings.shade.color_from_photo ? &inputs.photo : nullptr;
-}
-
-// The lights at `intensity` when it is set, as build_lights scales them
-// (never negative); auto leaves them at 1 for matching_intensity.
-LightSet lights_at_intensity(LightSet lights, const LightSettings& settings) {
-  if (settings.intensity_is_auto()) return lights;
-  const float intensity = std::isfinite(settings.intensity) && settings.intensity > 0.0f ? settings.intensity : 0.0f;
-  for (DirectionalLight& light : lights.lights) light.color *= intensity;
-  return lights;
 }
 
 // Lines a few pixels apart, so that a preview-sized picture shows where the
@@ -98,16 +83,12 @@ Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView vi
 Image PreviewSession::Cache::fur_over_photo(const Settings& settings, PreviewPass pass, const Progress& progress) {
   const DepthField& field = stages.depth(inputs, settings, progress);
   const Strands& strands = stages.strands(inputs, settings, pass, progress);
-  LightSet lights = lights_at_intensity(stages.unit_lights(inputs, settings, pass), settings.light);
+  LightSet lights = stages.unit_lights(inputs, settings, pass);
+  scale_lights(lights, light_intensity(settings.light));
   progress.check_cancel();
-  const RenderScene scene{field, strands, lights, fur_colors(inputs, settings)};
-  FurLayer layer = render_fur(scene, settings, progress);
-  if (settings.light.intensity_is_auto()) {
-    // Rendered at intensity 1; the lights scale to what matches the photo.
-    const float intensity = matching_intensity(layer, scene, settings);
-    scale_fur_color(layer, intensity);
-    for (DirectionalLight& light : lights.lights) light.color *= intensity;
-  }
+  const RenderScene scene{field, strands, lights,
+                          fur_colors(inputs.photo, &inputs.color, settings)};
+  const FurLayer layer = render_matched(scene, lights, settings, progress);
   progress.check_cancel();
   return composite_over(layer, underlying_surface(background(), scene, settings));
 }
