@@ -20,6 +20,7 @@ core_tests = {
   'fast_math' : files('core/test_fast_math.cpp'),
   'debug_check' : files('core/test_debug_check.cpp', 'core/test_debug_check_off.cpp'),
   'render' : files('core/test_render.cpp'),
+  'render_quality' : files('core/test_render_quality.cpp'),
   'glass' : files('core/test_glass.cpp'),
   'strand_preview' : files('core/test_strand_preview.cpp'),
   'depth_mesh' : files('core/test_depth_mesh.cpp'),
