@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -22,9 +24,12 @@ constexpr int kTile = TileBins::kTileSize;
 float fraction(float v) { return v - std::floor(v); }
 
 // One tile's samples, pixel after pixel; reused by a thread from tile to tile.
+// A pixel's samples are placed when a ribbon piece first comes near it
+// (`placed`), so that pixels no strand reaches cost nothing.
 struct TileSamples {
   std::vector<float> x, y;
   std::vector<SampleLayers> layers;
+  std::vector<std::uint8_t> placed;  // per pixel of the tile
 };
 
 class TileRaster {
@@ -35,12 +40,17 @@ class TileRaster {
         y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
         y1_(std::min(y0_ + kTile, field.depth.height)) {}
 
+  // A tile that no segment reaches keeps the layer's empty pixels.
   void render(const TileBins& bins, TileSamples& tile, FurLayer& layer) const {
-    place_samples(tile, layer.rgba.width);
+    const std::span<const std::uint32_t> segments = bins.segments(tx_, ty_);
+    if (segments.empty()) return;
+    const std::size_t size = static_cast<std::size_t>(kTile) * kTile * samples_;
+    tile.x.resize(size), tile.y.resize(size), tile.layers.resize(size);
+    tile.placed.assign(static_cast<std::size_t>(kTile) * kTile, 0);
     RibbonPoint points[StrandRibbons::kMaxPieces + 1];
-    for (std::uint32_t segment : bins.segments(tx_, ty_)) {
+    for (std::uint32_t segment : segments) {
       const int pieces = ribbons_.cut(segment, points);
-      for (int i = 0; i < pieces; ++i) draw_piece(points[i], points[i + 1], tile);
+      for (int i = 0; i < pieces; ++i) draw_piece(points[i], points[i + 1], layer.rgba.width, tile);
     }
     resolve(tile, layer);
   }
@@ -51,29 +61,25 @@ class TileRaster {
   // A Hammersley set of `samples` points a pixel, shifted at random per pixel
   // (Cranley-Patterson rotation): stratified in x and y, so edges get their
   // coverage with far less noise than independent jitter gives. Each sample
-  // starts empty, closed below the object's surface.
-  void place_samples(TileSamples& tile, int width) const {
-    const std::size_t size = static_cast<std::size_t>(kTile) * kTile * samples_;
-    tile.x.resize(size), tile.y.resize(size), tile.layers.resize(size);
-    for (int y = y0_; y < y1_; ++y)
-      for (int x = x0_; x < x1_; ++x) {
-        Random shift(static_cast<std::uint64_t>(y) * width + x, 4, seed_);
-        const float shift_x = shift.uniform(), shift_y = shift.uniform();
-        const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
-        for (int s = 0; s < samples_; ++s) {
-          const float sx = x + fraction((s + 0.5f) / samples_ + shift_x);
-          const float sy = y + fraction(radical_inverse(2, s) + shift_y);
-          tile.x[base + s] = sx, tile.y[base + s] = sy;
-          // Roots sit on the surface: a hair's breadth of slack keeps them.
-          tile.layers[base + s].reset(depth_mesh_height(field_.depth, field_.mask, sx, sy) - 1e-3f);
-        }
-      }
+  // starts empty, closed below the object's surface. The positions depend on
+  // the pixel alone, not on when it is placed.
+  void place_samples(int x, int y, int width, TileSamples& tile) const {
+    Random shift(static_cast<std::uint64_t>(y) * width + x, 4, seed_);
+    const float shift_x = shift.uniform(), shift_y = shift.uniform();
+    const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
+    for (int s = 0; s < samples_; ++s) {
+      const float sx = x + fraction((s + 0.5f) / samples_ + shift_x);
+      const float sy = y + fraction(radical_inverse(2, s) + shift_y);
+      tile.x[base + s] = sx, tile.y[base + s] = sy;
+      // Roots sit on the surface: a hair's breadth of slack keeps them.
+      tile.layers[base + s].reset(depth_mesh_height(field_.depth, field_.mask, sx, sy) - 1e-3f);
+    }
   }
 
   // The straight piece a..b of a ribbon: the samples whose projection onto it
   // falls in [0, 1) (half open, so consecutive pieces share no sample) and
   // that lie within its interpolated radius of the centre line.
-  void draw_piece(const RibbonPoint& a, const RibbonPoint& b, TileSamples& tile) const {
+  void draw_piece(const RibbonPoint& a, const RibbonPoint& b, int width, TileSamples& tile) const {
     const glm::vec2 d = b.xy - a.xy;
     const float length2 = glm::dot(d, d);
     if (!(length2 > 1e-12f)) return;
@@ -92,7 +98,9 @@ class TileRaster {
         if (std::abs(across) > reach + kHalfDiagonal || along < -kHalfDiagonal ||
             along * inverse_length > 1.0f + kHalfDiagonal * inverse_length)
           continue;
-        draw_pixel(a, b, d, length2, inverse_length2, static_cast<std::size_t>(pixel_index(px, py)) * samples_, tile);
+        const int pixel = pixel_index(px, py);
+        if (!tile.placed[pixel]) place_samples(px, py, width, tile), tile.placed[pixel] = 1;
+        draw_pixel(a, b, d, length2, inverse_length2, static_cast<std::size_t>(pixel) * samples_, tile);
       }
   }
 
@@ -127,10 +135,12 @@ class TileRaster {
     }
   }
 
-  // Per pixel: the mean of its samples, stored with straight alpha.
+  // Per pixel: the mean of its samples, stored with straight alpha (pixels
+  // never placed have no fragment and stay empty).
   void resolve(const TileSamples& tile, FurLayer& layer) const {
     for (int y = y0_; y < y1_; ++y)
       for (int x = x0_; x < x1_; ++x) {
+        if (!tile.placed[pixel_index(x, y)]) continue;
         const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
         glm::vec3 color(0.0f);
         float alpha = 0.0f, depth = 0.0f;
