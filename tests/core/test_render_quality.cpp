@@ -4,13 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
 
 #include "fur/grow.hpp"
 #include "fur/render.hpp"
+#include "mesh/depth_mesh.hpp"
+#include "render/fur_shadows.hpp"
+#include "render/strand_ribbons.hpp"
+#include "render/strand_shading.hpp"
 
 namespace fur {
 namespace {
@@ -53,6 +59,75 @@ FurLayer render_at(const Scene& s, int samples) {
   return render_fur({s.field, s.strands, s.lights}, settings);
 }
 
+// The reference: the shaded ribbons render_fur draws at the default
+// settings, seen by 256 point samples a pixel (a 16 x 16 grid) each of which
+// takes every piece that covers it with the depth, opacity and colour at its
+// own point, sorted and composited front to back with nothing merged or cut
+// off: only point sampling itself is approximated.
+FurLayer point_sampled_reference(const Scene& s) {
+  const Settings settings;
+  const RenderScene scene{s.field, s.strands, s.lights};
+  const FurShadows shadows(s.strands, s.field, s.lights.lights, settings.light.shadowmap_resolution,
+                           settings.light.deep_shadows, {});
+  const BulkVector<glm::vec3> radiance = shade_strand_points(scene, settings, shadows, {});
+  const StrandRibbons ribbons(s.strands, radiance, settings.render.min_strand_width);
+  const int width = s.field.depth.width, height = s.field.depth.height, grid = 16;
+  FurLayer layer{Image(width, height, 4), Image(width, height, 1), Image(width, height, 1)};
+  struct Hit {
+    float z, alpha;
+    glm::vec3 color;  // premultiplied
+  };
+  const int per_pixel = grid * grid;
+  std::vector<std::vector<Hit>> hits(static_cast<std::size_t>(width) * per_pixel);  // a row of pixels' samples
+  RibbonPoint points[StrandRibbons::kMaxPieces + 1];
+  for (int y = 0; y < height; ++y) {
+    for (auto& h : hits) h.clear();
+    for (std::size_t segment = 0; segment < ribbons.segment_count(); ++segment) {
+      if (!ribbons.visible(segment)) continue;
+      const ScreenBounds bounds = ribbons.bounds(segment);
+      if (bounds.y1 < y || bounds.y0 > y + 1) continue;
+      const int pieces = ribbons.cut(segment, points);
+      for (int i = 0; i < pieces; ++i) {
+        const RibbonPoint &a = points[i], &b = points[i + 1];
+        const glm::vec2 d = b.xy - a.xy;
+        const float length2 = glm::dot(d, d);
+        if (!(length2 > 1e-12f)) continue;
+        const float reach = std::max(a.radius, b.radius);
+        const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.xy.x, b.xy.x) - reach)));
+        const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max(a.xy.x, b.xy.x) + reach)));
+        for (int x = x0; x <= x1; ++x)
+          for (int k = 0; k < per_pixel; ++k) {
+            const glm::vec2 at(x + (k % grid + 0.5f) / grid, y + (k / grid + 0.5f) / grid), r = at - a.xy;
+            const float t = glm::dot(r, d) / length2, across = (r.x * d.y - r.y * d.x) / std::sqrt(length2);
+            if (!(t >= 0.0f && t < 1.0f) || std::abs(across) >= a.radius + t * (b.radius - a.radius)) continue;
+            const float z = a.z + t * (b.z - a.z);
+            // Roots sit on the surface: a hair's breadth of slack keeps them.
+            if (z <= depth_mesh_height(s.field.depth, s.field.mask, at.x, at.y) - 1e-3f) continue;
+            hits[static_cast<std::size_t>(x) * per_pixel + k].push_back(
+                {z, a.alpha + t * (b.alpha - a.alpha), a.color + t * (b.color - a.color)});
+          }
+      }
+    }
+    for (int x = 0; x < width; ++x) {
+      glm::vec3 color(0.0f);
+      float alpha = 0.0f, depth = 0.0f;
+      for (int k = 0; k < per_pixel; ++k) {
+        std::vector<Hit>& h = hits[static_cast<std::size_t>(x) * per_pixel + k];
+        std::stable_sort(h.begin(), h.end(), [](const Hit& p, const Hit& q) { return p.z > q.z; });
+        float through = 1.0f;
+        for (const Hit& hit : h) color += through * hit.color, through *= 1.0f - hit.alpha;
+        alpha += 1.0f - through;
+        if (!h.empty()) depth = std::max(depth, h.front().z);
+      }
+      const glm::vec3 straight = alpha > 0.0f ? color / alpha : glm::vec3(0.0f);
+      for (int c = 0; c < 3; ++c) layer.rgba.at(x, y, c) = straight[c];
+      layer.rgba.at(x, y, 3) = layer.coverage.at(x, y) = alpha / per_pixel;
+      layer.depth.at(x, y) = depth;
+    }
+  }
+  return layer;
+}
+
 // Peak signal-to-noise ratio (dB, peak 1) of a's premultiplied RGBA against
 // b's, over the pixels where either has fur (the empty frame would only
 // dilute the error).
@@ -72,18 +147,17 @@ double psnr(const FurLayer& a, const FurLayer& b) {
   return 10.0 * std::log10(1.0 / (sum / (4.0 * count)));
 }
 
-// The rasteriser before it skipped empty tiles and untouched pixels (16
-// Hammersley point samples a pixel, every pixel) measured 49.62 dB here
-// against 256 point samples a pixel (commit e3f6f68); the renderer must come
-// at least as close (8 samples a pixel give 44.97 dB). The reference is the
-// same point sampler with 256 samples: it shares no approximation beyond
-// point sampling itself.
-constexpr double kPsnrBefore = 49.62;
+// Today's rasteriser (16 Hammersley point samples a pixel, a k-buffer of 8
+// fragments per sample) measured 49.57 dB here against the reference (at
+// commit 50c3242, which draws the same pixels as e3f6f68; 8 samples a pixel
+// gave 44.97 dB against a 256-sample render of that rasteriser); the renderer
+// must come at least as close.
+constexpr double kPsnrBefore = 49.57;
 
 TEST(RenderQuality, DefaultSamplesComeAsCloseToTheReferenceAsBefore) {
   const Scene s = fur_dome();
   ASSERT_GT(s.strands.strand_count(), 1000u);
-  const FurLayer reference = render_at(s, 256);
+  const FurLayer reference = point_sampled_reference(s);
   const FurLayer layer = render_at(s, Settings{}.render.samples);
   // The scene has fur to compare, and empty frame around it.
   double coverage = 0.0;
