@@ -78,6 +78,7 @@ core_sources = files(
   'src/glass/box_blur.cpp',
   'src/glass/make_glass.cpp',
   'src/job/add_fur.cpp',
+  'src/job/fur_pipeline.cpp',
   'src/job/job_memory.cpp',
 )
 

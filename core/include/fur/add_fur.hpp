@@ -58,31 +58,10 @@ struct FurColors {
 FurColors fur_colors(const Image& photo, const Image& mask, const LightSet& lights, const Image* color_map,
                      const Settings& settings);
 
-// The scene add_fur renders: the strands coloured by `colors`; when they
-// took the photo's colour, auto intensity matches the fur to the photo's
-// brightness (not the reflectance's).
-RenderScene fur_scene(const DepthField& field, const Strands& strands, const LightSet& lights,
-                      const FurColors& colors, const Image& photo);
-
-// What the fur goes over: underlying_surface of `background` with the
-// photo's bright spots filled from their surroundings (without_bright_spots)
-// under the fur, so that a mirrored window does not show between the
-// strands: fully where `fur` covers a quarter or more, not at all where there
-// is no fur (the photo stays as it is there).
-Image surface_under_fur(const Image& background, const RenderScene& scene, const Image& bright_spots,
-                        const FurLayer& fur, const Settings& settings);
-
-// render_fur of `scene`, whose lights are `lights` at light_intensity; with
-// `intensity` auto, the layer and `lights` are then brightened or darkened
-// together to match the photo (matching_intensity), so that the surface
-// under sparse fur is lit alike. `found`, when given, receives the factor
-// (1 when the intensity is set).
-FurLayer render_matched(const RenderScene& scene, LightSet& lights, const Settings& settings,
-                        const Progress& progress, float* found = nullptr);
-
 // The furry photo: the fur layer over `background` (3 channels, linear, the
 // photo's size), with the surface under sparse fur as the settings say
-// (paint_over_underlying) and without the photo's bright spots (surface_under_fur).
+// (paint_over_underlying) and the photo's bright spots filled from their
+// surroundings where the fur covers them.
 Image composite_result(const FurJob& job, const FurResult& result, const Image& background);
 
 }  // namespace fur

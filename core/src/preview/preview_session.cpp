@@ -1,4 +1,4 @@
-// The preview's frames: add_fur's stages on cached results, or one of the
+// The preview's frames: add_fur's pipeline on cached results, or one of the
 // looks that judge a stage on its own (relief, strands, glass).
 
 #include "fur/preview_session.hpp"
@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fur/add_fur.hpp"
 #include "fur/error.hpp"
 #include "fur/glass.hpp"
 #include "fur/preset.hpp"
@@ -14,6 +13,7 @@
 #include "fur/relief.hpp"
 #include "fur/render.hpp"
 #include "fur/strand_preview.hpp"
+#include "job/fur_pipeline.hpp"
 #include "preview/encode_frame.hpp"
 #include "preview/stage_cache.hpp"
 
@@ -47,11 +47,12 @@ StrandPreviewStyle readable_strands(const Image& photo) {
 // What the session keeps between calls: the stages' results, and the photo
 // with its alpha when it has one.
 struct PreviewSession::Cache {
-  explicit Cache(const PreviewInputs& inputs) : inputs(inputs), photo_with_alpha(with_alpha(inputs)) {}
+  explicit Cache(const PreviewInputs& inputs)
+      : inputs(inputs), photo_with_alpha(with_alpha(inputs)), stages(inputs) {}
 
   // The linear picture of `view`, before encoding.
   Image view_image(const Settings& settings, PreviewView view, PreviewPass pass, const Progress& progress);
-  Image fur_over_photo(const Settings& settings, PreviewPass pass, const Progress& progress);
+  Image fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress);
 
   // What fur and glass go over.
   const Image& background() const { return inputs.alpha.empty() ? inputs.photo : photo_with_alpha; }
@@ -63,16 +64,16 @@ struct PreviewSession::Cache {
 
 Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView view, PreviewPass pass,
                                         const Progress& progress) {
+  CachedStages source(stages, pass);
   switch (view) {
     case PreviewView::fur:
-      return fur_over_photo(settings, pass, progress);
+      return fur_over_photo(source, settings, progress);
     case PreviewView::relief:
-      return render_relief(stages.depth(inputs, settings, progress));
+      return render_relief(source.depth(settings, progress));
     case PreviewView::strands:
-      return draw_strand_preview(inputs.photo, stages.strands(inputs, settings, pass, progress),
-                                 readable_strands(inputs.photo));
+      return draw_strand_preview(inputs.photo, source.strands(settings, progress), readable_strands(inputs.photo));
     case PreviewView::glass: {
-      const DepthField& field = stages.depth(inputs, settings, progress);
+      const DepthField& field = source.depth(settings, progress);
       return layer_over(glass_layer(inputs.photo, inputs.mask, field.depth, settings.glass), background());
     }
   }
@@ -80,17 +81,10 @@ Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView vi
 }
 
 // add_fur followed by composite_result over the photo, on the cached stages.
-Image PreviewSession::Cache::fur_over_photo(const Settings& settings, PreviewPass pass, const Progress& progress) {
-  const DepthField& field = stages.depth(inputs, settings, progress);
-  const Strands& strands = stages.strands(inputs, settings, pass, progress);
-  LightSet lights = stages.unit_lights(inputs, settings, pass);
-  scale_lights(lights, light_intensity(settings.light));
+Image PreviewSession::Cache::fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress) {
+  const FurRun run = run_fur_stages(source, inputs.photo, &inputs.color, settings, progress);
   progress.check_cancel();
-  const FurColors colors = fur_colors(inputs.photo, field.mask, lights, &inputs.color, settings);
-  const RenderScene scene = fur_scene(field, strands, lights, colors, inputs.photo);
-  const FurLayer layer = render_matched(scene, lights, settings, progress);
-  progress.check_cancel();
-  return composite_over(layer, surface_under_fur(background(), scene, colors.bright_spots, layer, settings));
+  return fur_over(run.lit_scene(), run.colors.bright_spots, run.layer, background(), settings);
 }
 
 PreviewFrame photo_frame(const PreviewInputs& inputs) {

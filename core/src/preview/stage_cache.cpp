@@ -19,11 +19,10 @@ Settings light_source_settings(const Settings& settings) {
 
 }  // namespace
 
-const DepthField& StageCache::depth(const PreviewInputs& inputs, const Settings& settings,
-                                    const Progress& progress) {
+const DepthField& StageCache::depth(const Settings& settings, const Progress& progress) {
   if (depth_.value && same_group(depth_.made_for, settings, &Settings::depth)) return *depth_.value;
   // Into a local first: a cancelled recovery leaves the cache as it was.
-  DepthField field = recover_depth(inputs.photo, inputs.mask, settings.depth, progress);
+  DepthField field = recover_depth(inputs_.photo, inputs_.mask, settings.depth, progress);
   // Strands grown on the old depth stand on a surface that is gone.
   quick_.strands.value.reset();
   full_.strands.value.reset();
@@ -32,18 +31,17 @@ const DepthField& StageCache::depth(const PreviewInputs& inputs, const Settings&
   return *depth_.value;
 }
 
-const LightSet& StageCache::unit_lights(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass) {
+const LightSet& StageCache::unit_lights(const Settings& settings, PreviewPass pass) {
   Entry<LightSet>& lights = entries(pass).lights;
   const Settings reads = light_source_settings(settings);  // intensity auto: 1
   if (lights.value && same_group(lights.made_for, reads, &Settings::light)) return *lights.value;
-  lights.value = build_lights(inputs.photo, reads.light);
+  lights.value = build_lights(inputs_.photo, reads.light);
   lights.made_for = reads;
   return *lights.value;
 }
 
-const Strands& StageCache::strands(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass,
-                                   const Progress& progress) {
-  const DepthField& field = depth(inputs, settings, progress);
+const Strands& StageCache::strands(const Settings& settings, PreviewPass pass, const Progress& progress) {
+  const DepthField& field = depth(settings, progress);
   Entry<Strands>& strands = entries(pass).strands;
   if (strands.value && same_group(strands.made_for, settings, &Settings::grow)) return *strands.value;
   // The full pass's strands are freed before growing anew, so that the old
@@ -51,9 +49,15 @@ const Strands& StageCache::strands(const PreviewInputs& inputs, const Settings& 
   // of them, stay until replaced: freed first, they made the shadows that
   // follow 20 ms slower at 512 x 512 (fresh pages), a tenth of the frame.
   if (pass == PreviewPass::full) strands.value.reset();
-  strands.value = grow_fur(field, inputs.maps, settings.grow, progress);
+  strands.value = grow_fur(field, inputs_.maps, settings.grow, progress);
   strands.made_for = settings;
   return *strands.value;
+}
+
+LightSet CachedStages::lights(const Settings& settings) {
+  LightSet lights = cache_.unit_lights(settings, pass_);
+  scale_lights(lights, light_intensity(settings.light));
+  return lights;
 }
 
 }  // namespace fur

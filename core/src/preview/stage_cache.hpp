@@ -11,6 +11,7 @@
 #include "fur/progress.hpp"
 #include "fur/settings.hpp"
 #include "fur/strands.hpp"
+#include "job/fur_pipeline.hpp"
 
 namespace fur {
 
@@ -20,16 +21,18 @@ namespace fur {
 // other and back recomputes nothing.
 class StageCache {
  public:
+  // `inputs` must outlive the cache.
+  explicit StageCache(const PreviewInputs& inputs) : inputs_(inputs) {}
+
   // The depth recovered for settings.depth.
-  const DepthField& depth(const PreviewInputs& inputs, const Settings& settings, const Progress& progress);
+  const DepthField& depth(const Settings& settings, const Progress& progress);
 
   // The lights for settings.light at intensity 1 (the intensity scales them
   // afterwards, so changing it rebuilds nothing).
-  const LightSet& unit_lights(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass);
+  const LightSet& unit_lights(const Settings& settings, PreviewPass pass);
 
   // The strands grown for settings.grow on the current depth.
-  const Strands& strands(const PreviewInputs& inputs, const Settings& settings, PreviewPass pass,
-                         const Progress& progress);
+  const Strands& strands(const Settings& settings, PreviewPass pass, const Progress& progress);
 
  private:
   template <typename Value>
@@ -44,8 +47,28 @@ class StageCache {
 
   PassEntries& entries(PreviewPass pass) { return pass == PreviewPass::quick ? quick_ : full_; }
 
+  const PreviewInputs& inputs_;
   Entry<DepthField> depth_;
   PassEntries quick_, full_;
+};
+
+// The cache at one pass as the pipeline's source of stages.
+class CachedStages final : public StageSource {
+ public:
+  CachedStages(StageCache& cache, PreviewPass pass) : cache_(cache), pass_(pass) {}
+
+  const DepthField& depth(const Settings& settings, const Progress& progress) override {
+    return cache_.depth(settings, progress);
+  }
+  // The kept lights scaled to light_intensity.
+  LightSet lights(const Settings& settings) override;
+  const Strands& strands(const Settings& settings, const Progress& progress) override {
+    return cache_.strands(settings, pass_, progress);
+  }
+
+ private:
+  StageCache& cache_;
+  const PreviewPass pass_;
 };
 
 }  // namespace fur
