@@ -32,7 +32,7 @@ Image normal_map(const Image& normals) {
 int run_depth() {
   const DepthOptions& o = g_options;
   ThreadLimit threads(o.job.threads);
-  Settings settings = resolve_settings(o.job);
+  Settings settings = job_settings(o.job);
   const std::filesystem::path output = output_path(o.output, settings, "-depth.exr");
   check_outputs({{"-o", output, {".exr"}}, {"--normals", o.normals, {".png"}}, {"--relief", o.relief, {".png"}}},
                 job_inputs(o.job, settings));

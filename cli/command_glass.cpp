@@ -19,7 +19,7 @@ struct GlassOptions {
 int run_glass() {
   const GlassOptions& o = g_options;
   ThreadLimit threads(o.job.threads);
-  Settings settings = resolve_settings(o.job);
+  Settings settings = job_settings(o.job);
   const std::filesystem::path output = output_path(o.output, settings, "-glass.png");
   check_outputs({{"-o", output, {".png"}}, {"--layer", o.layer, layer_extensions()}}, job_inputs(o.job, settings));
   Job job = load_job(o.job, std::move(settings));

@@ -22,7 +22,7 @@ struct GrowOptions {
 int run_grow() {
   const GrowOptions& o = g_options;
   ThreadLimit threads(o.job.threads);
-  Settings settings = resolve_settings(o.job);
+  Settings settings = job_settings(o.job);
   const std::filesystem::path output = output_path(o.output, settings, ".hair");
   std::vector<std::filesystem::path> inputs = job_inputs(o.job, settings);
   for (const std::filesystem::path& map : map_inputs(o.maps, settings)) inputs.push_back(map);

@@ -45,7 +45,7 @@ void check_render_outputs(const RenderOptions& o, const Settings& settings,
 int run_render() {
   const RenderOptions& o = g_options;
   ThreadLimit threads(o.job.threads);
-  Settings settings = resolve_settings(o.job);
+  Settings settings = job_settings(o.job);
   const std::filesystem::path output = output_path(o.output, settings, ".png");
   check_render_outputs(o, settings, output);
 

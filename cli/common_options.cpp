@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "fur/error.hpp"
-#include "fur/preset.hpp"
+#include "fur/resolve_settings.hpp"
 
 namespace fur::cli {
 namespace {
@@ -48,12 +48,8 @@ void add_job_options(CLI::App& command, JobOptions& o) {
   command.add_flag("-q,--quiet", o.quiet, "no progress line, no notes");
 }
 
-Settings resolve_settings(const JobOptions& o) {
-  Settings settings;
-  if (!o.preset.empty()) apply_preset_file(o.preset, settings);
-  for (const std::string& a : o.assignments) apply_assignment(a, "--set " + a, settings);
-  validate_settings(settings);
-  return settings;
+Settings job_settings(const JobOptions& o) {
+  return resolve_settings({.preset = o.preset, .assignments = o.assignments});
 }
 
 std::vector<std::filesystem::path> job_inputs(const JobOptions& o, const Settings& settings) {

@@ -30,8 +30,9 @@ struct JobOptions {
 
 void add_job_options(CLI::App& command, JobOptions& options);
 
-// Defaults, then the preset, then each --set (later wins); validated.
-Settings resolve_settings(const JobOptions& options);
+// Defaults, then the preset file, then each --set (later wins); validated
+// (resolve_settings).
+Settings job_settings(const JobOptions& options);
 
 // The files the job reads (the photo, --mask or the preset's mask, the
 // preset), as the outputs are checked against them.

@@ -26,6 +26,7 @@ core_sources = files(
   'src/settings/preset.cpp',
   'src/settings/nearest_key.cpp',
   'src/settings/preset_library.cpp',
+  'src/settings/resolve_settings.cpp',
   'src/depth/luminance.cpp',
   'src/depth/highlights.cpp',
   'src/depth/sigmoid.cpp',

@@ -6,7 +6,7 @@
 #include "fur/add_fur.hpp"
 #include "fur/error.hpp"
 #include "fur/glass.hpp"
-#include "fur/preset_library.hpp"
+#include "fur/resolve_settings.hpp"
 #include "phase_timing.hpp"
 #include "preset_folders.hpp"
 #include "progress_bar.hpp"
@@ -33,7 +33,9 @@ fur::Image normalized_depth(const fur::Image& depth) {
 }  // namespace
 
 fur::Settings request_settings(const Host& host, const ObjectRequest& request) {
-  return fur::resolve_settings(request.preset, request.settings, preset_folders(host.gimp_directory()));
+  const std::vector<std::filesystem::path> folders = preset_folders(host.gimp_directory());
+  return fur::resolve_settings(
+      {.preset = request.preset, .preset_folders = folders, .settings_string = request.settings});
 }
 
 ObjectInputs read_object_inputs(const Host& host, const ToolWording& wording) {

@@ -1,4 +1,4 @@
-// Presets by name and the plug-in's settings string.
+// Presets by name, the plug-in's settings string, and resolve_settings for every host.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include "fur/error.hpp"
 #include "fur/preset.hpp"
 #include "fur/preset_library.hpp"
+#include "fur/resolve_settings.hpp"
 
 namespace fur {
 namespace {
@@ -66,14 +67,45 @@ TEST_F(PresetFolders, MissingFileIsUnknownToo) {
 }
 
 TEST_F(PresetFolders, ResolveAppliesThePresetThenTheSettingsString) {
-  const Settings s = resolve_settings("cat", "hair_density = 20000; samples=2", folders_);
+  const Settings s = resolve_settings(
+      {.preset = " cat ", .preset_folders = folders_, .settings_string = "hair_density = 20000; samples=2"});
   EXPECT_FLOAT_EQ(s.grow.hair_length, 0.08f);
   EXPECT_FLOAT_EQ(s.grow.hair_density, 20000.0f);
   EXPECT_EQ(s.render.samples, 2);
 }
 
+// The fur command's way: a preset file (no folders, so no names) and --set
+// values after it, each whole, the later winning.
+TEST_F(PresetFolders, ResolveTakesAPresetFileAndAssignmentsInOrder) {
+  const std::vector<std::string> sets{"samples=3", "mask=a;b.png", "samples=5"};
+  const std::string file = (root_ / "system" / "bear.fur").string();
+  const Settings s = resolve_settings({.preset = file, .assignments = sets});
+  EXPECT_FLOAT_EQ(s.grow.hair_density, 5000.0f);
+  EXPECT_EQ(s.render.samples, 5);
+  EXPECT_EQ(s.input.mask, "a;b.png");
+}
+
+TEST_F(PresetFolders, WithoutFoldersAMissingPresetIsAMissingFile) {
+  try {
+    resolve_settings({.preset = "cat"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "cannot read preset 'cat': no such file");
+  }
+}
+
+TEST(ResolveSettings, ABadAssignmentIsNamedByItsOption) {
+  const std::vector<std::string> sets{"samples=lots"};
+  try {
+    resolve_settings({.settings_string = "samples=2", .assignments = sets});
+    FAIL() << "no error";
+  } catch (const SettingsError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set samples=lots: 'samples': ", 0), 0u) << e.what();
+  }
+}
+
 TEST_F(PresetFolders, EmptyPresetAndStringGiveTheDefaults) {
-  const Settings s = resolve_settings("", "", folders_);
+  const Settings s = resolve_settings({.preset_folders = folders_});
   EXPECT_FLOAT_EQ(s.grow.hair_length, Settings{}.grow.hair_length);
 }
 
@@ -85,13 +117,13 @@ TEST_F(PresetFolders, SavedUserPresetLoadsBackAsTheSameSettings) {
   EXPECT_EQ(saved, root_ / "new" / "folder" / "My long fur.fur");
   std::vector<fs::path> folders{root_ / "new" / "folder"};
   EXPECT_EQ(preset_names(folders), std::vector<std::string>{"My long fur"});
-  const Settings loaded = resolve_settings("My long fur", "", folders);
+  const Settings loaded = resolve_settings({.preset = "My long fur", .preset_folders = folders});
   EXPECT_EQ(write_preset(loaded), write_preset(mine));
   EXPECT_FLOAT_EQ(loaded.grow.hair_length, 0.07f);
   // Saving again under the name replaces it.
   mine.grow.hair_length = 0.01f;
   save_user_preset(root_ / "new" / "folder", "My long fur", mine);
-  EXPECT_FLOAT_EQ(resolve_settings("My long fur", "", folders).grow.hair_length, 0.01f);
+  EXPECT_FLOAT_EQ(resolve_settings({.preset = "My long fur", .preset_folders = folders}).grow.hair_length, 0.01f);
 }
 
 TEST_F(PresetFolders, DeletesOnlyTheUsersOwnPresets) {
@@ -148,7 +180,7 @@ TEST(SettingsString, PairWithoutEqualsIsAnError) {
 }
 
 TEST(SettingsString, ResolveValidatesTheResult) {
-  EXPECT_THROW(resolve_settings("", "g_x=0; g_y=0; g_z=0", {}), Error);
+  EXPECT_THROW(resolve_settings({.settings_string = "g_x=0; g_y=0; g_z=0"}), Error);
 }
 
 TEST(SettingsDifference, NamesOnlyTheChangedKeysInTableOrder) {

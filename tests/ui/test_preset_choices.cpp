@@ -8,6 +8,7 @@
 
 #include "fur/error.hpp"
 #include "fur/preset_library.hpp"
+#include "fur/resolve_settings.hpp"
 #include "preset_choices.hpp"
 #include "preset_folders_test.hpp"
 
@@ -62,7 +63,7 @@ TEST_F(PresetChoicesTest, SaveAsWritesTheUsersPresetAndChoosesIt) {
   EXPECT_EQ(choices.chosen(), "long");
   EXPECT_EQ(choices.entries()[static_cast<std::size_t>(choices.chosen_index())], "long (yours)");
   EXPECT_TRUE(choices.can_delete());
-  EXPECT_FLOAT_EQ(fur::resolve_settings("long", "", places().folders).grow.hair_length, 0.07f);
+  EXPECT_FLOAT_EQ(fur::resolve_settings({.preset = "long", .preset_folders = places().folders}).grow.hair_length, 0.07f);
   EXPECT_THROW(choices.save_as("../outside", settings), fur::Error);
   EXPECT_EQ(choices.chosen(), "long");
 }

@@ -3,6 +3,7 @@
 #include "fur/error.hpp"
 #include "fur/preset.hpp"
 #include "fur/preset_library.hpp"
+#include "fur/resolve_settings.hpp"
 
 namespace fur::ui {
 
@@ -10,7 +11,7 @@ DialogValues opening_values(std::string_view preset, std::string_view settings_s
                             std::span<const std::filesystem::path> folders) {
   DialogValues values;
   try {
-    values.settings = fur::resolve_settings(preset, settings_string, folders);
+    values.settings = fur::resolve_settings({.preset = preset, .preset_folders = folders, .settings_string = settings_string});
     values.preset = std::string(preset);
   } catch (const fur::Error&) {
   }
@@ -18,7 +19,7 @@ DialogValues opening_values(std::string_view preset, std::string_view settings_s
 }
 
 StoredChoice stored_choice(const DialogValues& values, std::span<const std::filesystem::path> folders) {
-  const fur::Settings base = fur::resolve_settings(values.preset, "", folders);
+  const fur::Settings base = fur::resolve_settings({.preset = values.preset, .preset_folders = folders});
   return {values.preset, fur::settings_difference(base, values.settings)};
 }
 
@@ -28,7 +29,7 @@ DialogModel::DialogModel(DialogValues& values, PresetPlaces places)
 std::optional<std::string> DialogModel::pick_preset(int index) {
   const std::string& name = presets_.pick(index);
   try {
-    values_.settings = fur::resolve_settings(name, "", presets_.places().folders);
+    values_.settings = fur::resolve_settings({.preset = name, .preset_folders = presets_.places().folders});
   } catch (const fur::Error& e) {
     return std::string("Fur could not load the preset: ") + e.what();
   }

@@ -1,6 +1,6 @@
 #pragma once
-// Presets by name, and the settings a host gets from a preset and a settings
-// string (the GIMP plug-in's `preset` and `settings` arguments).
+// Presets by name, the user's own presets, and settings strings (the GIMP
+// plug-in's `settings` argument); resolve_settings.hpp puts them together.
 
 #include <filesystem>
 #include <span>
@@ -47,10 +47,5 @@ void apply_settings_string(std::string_view text, Settings& settings);
 // key but the file names whose value differs, ';'-separated, in the table's
 // order ("" when none differs). What a dialog stores on top of its preset.
 std::string settings_difference(const Settings& base, const Settings& edited);
-
-// Defaults, then the preset (none when empty), then the settings string;
-// validated. Throws fur::Error (SettingsError for a bad line or pair).
-Settings resolve_settings(std::string_view preset, std::string_view settings_string,
-                          std::span<const std::filesystem::path> preset_folders);
 
 }  // namespace fur

@@ -112,15 +112,6 @@ std::string settings_difference(const Settings& base, const Settings& edited) {
   return text;
 }
 
-Settings resolve_settings(std::string_view preset, std::string_view settings_string,
-                          std::span<const fs::path> preset_folders) {
-  Settings settings;
-  if (!trim(preset).empty()) apply_preset_file(find_preset(trim(preset), preset_folders), settings);
-  apply_settings_string(settings_string, settings);
-  validate_settings(settings);
-  return settings;
-}
-
 namespace {
 
 fs::path user_preset_file(const fs::path& folder, std::string_view name) {
