@@ -38,3 +38,10 @@ if gimp_dep.found()
   benchmark('plugin', find_program('bench_plugin.sh'), args : [fur_plugin.full_path()],
     depends : fur_plugin, timeout : 900)
 endif
+
+# Fur against Blender's Cycles on the same strands (needs tools/setup --reference):
+# `bench/bench_cycles.sh build/cli/fur`.
+if get_option('cli') and find_program('blender', required : false).found()
+  benchmark('cycles', find_program('bench_cycles.sh'), args : [fur_exe.full_path()],
+    depends : fur_exe, timeout : 1800)
+endif
