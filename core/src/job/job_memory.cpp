@@ -10,8 +10,7 @@
 #include "common/memory.hpp"
 #include "fur/error.hpp"
 #include "render/fur_shadows.hpp"
-#include "render/sample_layers.hpp"
-#include "render/tile_bins.hpp"
+#include "render/camera_raster.hpp"
 
 namespace fur {
 namespace {
@@ -43,11 +42,9 @@ int worker_threads() {
   return std::max(1, std::min(arena, limit));
 }
 
-// Each thread keeps one tile's samples: their positions and k-buffers.
-std::uint64_t sample_bytes(int samples, int threads) {
-  const std::uint64_t tile = std::uint64_t(TileBins::kTileSize) * TileBins::kTileSize;
-  return threads * tile * samples * (2 * sizeof(float) + sizeof(SampleLayers));
-}
+// Each thread keeps one tile's samples and at most a bounded number of its
+// fragments (the rasteriser draws denser tiles in bands).
+std::uint64_t sample_bytes(int samples, int threads) { return threads * raster_thread_bytes(samples); }
 
 }  // namespace
 

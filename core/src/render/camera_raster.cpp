@@ -1,6 +1,7 @@
 #include "render/camera_raster.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -11,8 +12,9 @@
 #include <tbb/parallel_for.h>
 
 #include "common/random.hpp"
+#include "fur/error.hpp"
 #include "mesh/depth_mesh.hpp"
-#include "render/sample_layers.hpp"
+#include "render/pixel_fragments.hpp"
 #include "render/tile_bins.hpp"
 
 namespace fur {
@@ -23,15 +25,25 @@ constexpr int kTile = TileBins::kTileSize;
 
 float fraction(float v) { return v - std::floor(v); }
 
-// One tile's samples, pixel after pixel; reused by a thread from tile to tile.
 // A pixel's samples are placed when a ribbon piece first comes near it
-// (`placed`), so that pixels no strand reaches cost nothing.
-struct TileSamples {
-  std::vector<float> x, y;
-  std::vector<SampleLayers> layers;
-  std::vector<std::uint8_t> placed;  // per pixel of the tile
+// (`placed`), so that pixels no strand reaches cost nothing; the fragments of
+// the tile's pixels are kept in one array in the order they came, then
+// grouped by pixel (in that order) to be composited. Reused by a thread from
+// tile to tile.
+template <int kWords>
+struct TileScratch {
+  std::vector<float> x, y, floor;    // per sample: position, surface height under it
+  std::vector<std::uint8_t> placed;  // per pixel
+  std::vector<PixelFragment<kWords>> fragments, by_pixel;
+  std::vector<std::uint32_t> starts;  // per pixel, then the end: where its fragments start in by_pixel
+  PixelCompositor compositor;
 };
 
+// The most fragments a tile keeps at once; denser tiles are drawn in bands of
+// fewer rows, so that memory stays bounded however dense the fur.
+constexpr std::size_t kMaxFragments = std::size_t(1) << 16;
+
+template <int kWords>
 class TileRaster {
  public:
   TileRaster(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed, int tx,
@@ -40,46 +52,83 @@ class TileRaster {
         y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
         y1_(std::min(y0_ + kTile, field.depth.height)) {}
 
-  // A tile that no segment reaches keeps the layer's empty pixels.
-  void render(const TileBins& bins, TileSamples& tile, FurLayer& layer) const {
+  // A tile that no segment reaches keeps the layer's empty pixels. The rows
+  // are drawn in bands, halved while a band holds too many fragments; a
+  // pixel's fragments are the same whatever the band.
+  void render(const TileBins& bins, TileScratch<kWords>& tile, FurLayer& layer) const {
     const std::span<const std::uint32_t> segments = bins.segments(tx_, ty_);
     if (segments.empty()) return;
-    const std::size_t size = static_cast<std::size_t>(kTile) * kTile * samples_;
-    tile.x.resize(size), tile.y.resize(size), tile.layers.resize(size);
-    tile.placed.assign(static_cast<std::size_t>(kTile) * kTile, 0);
-    RibbonPoint points[StrandRibbons::kMaxPieces + 1];
-    for (std::uint32_t segment : segments) {
-      const int pieces = ribbons_.cut(segment, points);
-      for (int i = 0; i < pieces; ++i) draw_piece(points[i], points[i + 1], layer.rgba.width, tile);
+    const std::size_t pixels = static_cast<std::size_t>(kTile) * kTile;
+    tile.x.resize(pixels * samples_), tile.y.resize(pixels * samples_), tile.floor.resize(pixels * samples_);
+    tile.placed.assign(pixels, 0);
+    tile.fragments.reserve(kMaxFragments);
+    int rows = kTile;
+    for (int band = y0_; band < y1_;) {
+      const int band_end = std::min(y1_, band + rows);
+      if (!draw_band(segments, band, band_end, layer.rgba.width, tile) && rows > 1) {
+        rows /= 2;
+        continue;
+      }
+      resolve(band, band_end, tile, layer);
+      band = band_end;
     }
-    resolve(tile, layer);
   }
 
  private:
   int pixel_index(int x, int y) const { return (y - y0_) * kTile + (x - x0_); }
 
-  // A Hammersley set of `samples` points a pixel, shifted at random per pixel
-  // (Cranley-Patterson rotation): stratified in x and y, so edges get their
-  // coverage with far less noise than independent jitter gives. Each sample
-  // starts empty, closed below the object's surface. The positions depend on
-  // the pixel alone, not on when it is placed.
-  void place_samples(int x, int y, int width, TileSamples& tile) const {
-    Random shift(static_cast<std::uint64_t>(y) * width + x, 4, seed_);
-    const float shift_x = shift.uniform(), shift_y = shift.uniform();
+  // Every piece of the segments over rows [band, band_end): false when that
+  // made more than kMaxFragments.
+  bool draw_band(std::span<const std::uint32_t> segments, int band, int band_end, int width,
+                 TileScratch<kWords>& tile) const {
+    tile.fragments.clear();
+    RibbonPoint points[StrandRibbons::kMaxPieces + 1];
+    for (std::uint32_t segment : segments) {
+      const int pieces = ribbons_.cut(segment, points);
+      for (int i = 0; i < pieces; ++i) draw_piece(points[i], points[i + 1], band, band_end, width, tile);
+      if (tile.fragments.size() > kMaxFragments) return false;
+    }
+    return true;
+  }
+
+  // A Hammersley set of `samples` points a pixel: stratified in x and y, so
+  // edges get their coverage with far less noise than independent jitter
+  // gives. Randomised per pixel: for a power of two N = 2^m samples (the
+  // points are then a (0, m, 2)-net: every box of the pixel 2^-a by 2^-b
+  // with a + b = m holds one) by a random digital shift of both coordinates'
+  // m binary digits and a random offset within the finest cell, which keeps
+  // the net; for other counts by a random toroidal shift (Cranley-Patterson
+  // rotation). The positions depend on the pixel alone, not on when it is placed.
+  void place_samples(int x, int y, int width, TileScratch<kWords>& tile) const {
+    Random random(static_cast<std::uint64_t>(y) * width + x, 4, seed_);
+    const float shift_x = random.uniform(), shift_y = random.uniform();
+    const bool net = std::has_single_bit(static_cast<unsigned>(samples_));
+    const unsigned n = static_cast<unsigned>(samples_);
+    const unsigned flip_x = static_cast<unsigned>(shift_x * n) & (n - 1), flip_y = static_cast<unsigned>(shift_y * n) & (n - 1);
+    const float offset_x = fraction(shift_x * n), offset_y = fraction(shift_y * n);
     const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
     for (int s = 0; s < samples_; ++s) {
-      const float sx = x + fraction((s + 0.5f) / samples_ + shift_x);
-      const float sy = y + fraction(radical_inverse(2, s) + shift_y);
+      float u, v;
+      if (net) {
+        const unsigned ys = static_cast<unsigned>(radical_inverse(2, s) * n);  // s's m bits reversed
+        u = ((static_cast<unsigned>(s) ^ flip_x) + offset_x) / n;
+        v = ((ys ^ flip_y) + offset_y) / n;
+      } else {
+        u = fraction((s + 0.5f) / samples_ + shift_x);
+        v = fraction(radical_inverse(2, s) + shift_y);
+      }
+      // (the offset's rounding must not carry a sample into the next pixel)
+      const float sx = x + std::min(u, 0x1.fffffep-1f), sy = y + std::min(v, 0x1.fffffep-1f);
       tile.x[base + s] = sx, tile.y[base + s] = sy;
       // Roots sit on the surface: a hair's breadth of slack keeps them.
-      tile.layers[base + s].reset(depth_mesh_height(field_.depth, field_.mask, sx, sy) - 1e-3f);
+      tile.floor[base + s] = depth_mesh_height(field_.depth, field_.mask, sx, sy) - 1e-3f;
     }
   }
 
-  // The straight piece a..b of a ribbon: the samples whose projection onto it
-  // falls in [0, 1) (half open, so consecutive pieces share no sample) and
-  // that lie within its interpolated radius of the centre line.
-  void draw_piece(const RibbonPoint& a, const RibbonPoint& b, int width, TileSamples& tile) const {
+  // The straight piece a..b of a ribbon over the pixels of rows [band,
+  // band_end) it may reach.
+  void draw_piece(const RibbonPoint& a, const RibbonPoint& b, int band, int band_end, int width,
+                  TileScratch<kWords>& tile) const {
     const glm::vec2 d = b.xy - a.xy;
     const float length2 = glm::dot(d, d);
     if (!(length2 > 1e-12f)) return;
@@ -87,8 +136,8 @@ class TileRaster {
     const float reach = std::max(a.radius, b.radius);
     const int px0 = std::max(x0_, static_cast<int>(std::floor(std::min(a.xy.x, b.xy.x) - reach)));
     const int px1 = std::min(x1_ - 1, static_cast<int>(std::floor(std::max(a.xy.x, b.xy.x) + reach)));
-    const int py0 = std::max(y0_, static_cast<int>(std::floor(std::min(a.xy.y, b.xy.y) - reach)));
-    const int py1 = std::min(y1_ - 1, static_cast<int>(std::floor(std::max(a.xy.y, b.xy.y) + reach)));
+    const int py0 = std::max(band, static_cast<int>(std::floor(std::min(a.xy.y, b.xy.y) - reach)));
+    const int py1 = std::min(band_end - 1, static_cast<int>(std::floor(std::max(a.xy.y, b.xy.y) + reach)));
     // A pixel's samples lie within sqrt(1/2) of its centre.
     constexpr float kHalfDiagonal = 0.70711f;
     for (int py = py0; py <= py1; ++py)
@@ -100,61 +149,82 @@ class TileRaster {
           continue;
         const int pixel = pixel_index(px, py);
         if (!tile.placed[pixel]) place_samples(px, py, width, tile), tile.placed[pixel] = 1;
-        draw_pixel(a, b, d, length2, inverse_length2, static_cast<std::size_t>(pixel) * samples_, tile);
+        draw_pixel(a, b, d, inverse_length2, pixel, tile);
       }
   }
 
-  // Two passes over the pixel's samples, a block at a time: the coverage test
-  // alone (branch-free, so the compiler vectorises it), then the fragments of
-  // the samples it found covered.
-  void draw_pixel(const RibbonPoint& a, const RibbonPoint& b, glm::vec2 d, float length2, float inverse_length2,
-                  std::size_t base, TileSamples& tile) const {
-    const float dr = b.radius - a.radius;
-    constexpr int kBlock = 16;
-    for (int first = 0; first < samples_; first += kBlock) {
-      const int count = std::min(kBlock, samples_ - first);
-      const float* sx = &tile.x[base + first];
-      const float* sy = &tile.y[base + first];
-      float t[kBlock];
-      unsigned covered = 0;
+  // The piece's fragment in one pixel: the samples whose projection onto the
+  // piece falls in [0, 1) (half open, so consecutive pieces share no sample),
+  // that lie within its interpolated radius of the centre line and above the
+  // surface (tested branch-free, 64 at a time, so the compiler vectorises
+  // it); its height, opacity and colour are the piece's where the pixel's
+  // centre projects onto it.
+  void draw_pixel(const RibbonPoint& a, const RibbonPoint& b, glm::vec2 d, float inverse_length2, int pixel,
+                  TileScratch<kWords>& tile) const {
+    const float dr = b.radius - a.radius, dz = b.z - a.z;
+    const std::size_t base = static_cast<std::size_t>(pixel) * samples_;
+    const float* sx = &tile.x[base];
+    const float* sy = &tile.y[base];
+    const float* floor = &tile.floor[base];
+    PixelFragment<kWords> f;
+    float t_sum = 0.0f;
+    int n = 0;
+    for (int first = 0; first < samples_; first += 64) {
+      const int count = std::min(64, samples_ - first);
+      float t[64];
+      std::uint8_t inside[64];
       for (int s = 0; s < count; ++s) {
-        const float qx = sx[s] - a.xy.x, qy = sy[s] - a.xy.y;
+        const float qx = sx[first + s] - a.xy.x, qy = sy[first + s] - a.xy.y;
         t[s] = (qx * d.x + qy * d.y) * inverse_length2;
         const float cross = qx * d.y - qy * d.x, radius = a.radius + t[s] * dr;
-        const bool inside = t[s] >= 0.0f && t[s] < 1.0f && cross * cross < radius * radius * length2;
-        covered |= static_cast<unsigned>(inside) << s;
+        inside[s] = (t[s] >= 0.0f) & (t[s] < 1.0f) & (cross * cross * inverse_length2 < radius * radius) &
+                    (a.z + t[s] * dz > floor[first + s]);
       }
-      while (covered != 0) {
-        const int s = __builtin_ctz(covered);
-        covered &= covered - 1;
-        SampleLayers& layers = tile.layers[base + first + s];
-        const float z = a.z + t[s] * (b.z - a.z);
-        if (!layers.open_at(z)) continue;
-        layers.add({z, a.alpha + t[s] * (b.alpha - a.alpha), a.color + t[s] * (b.color - a.color)});
-      }
+      std::uint64_t bits = 0;
+      for (int s = 0; s < count; ++s) bits |= static_cast<std::uint64_t>(inside[s]) << s;
+      f.covers.words[first >> 6] = bits;
+      for (std::uint64_t b = bits; b != 0; b &= b - 1) t_sum += t[std::countr_zero(b)], ++n;
     }
+    if (n == 0) return;
+    // The look where the covered samples lie on average along the piece.
+    const float t = t_sum / static_cast<float>(n);
+    f.z = a.z + t * dz;
+    f.alpha = a.alpha + t * (b.alpha - a.alpha);
+    f.color = a.color + t * (b.color - a.color);
+    f.pixel = static_cast<std::uint16_t>(pixel);
+    tile.fragments.push_back(f);
   }
 
-  // Per pixel: the mean of its samples, stored with straight alpha (pixels
-  // never placed have no fragment and stay empty).
-  void resolve(const TileSamples& tile, FurLayer& layer) const {
-    for (int y = y0_; y < y1_; ++y)
+  // Per pixel of rows [band, band_end): its fragments composited, stored
+  // with straight alpha (pixels without any stay empty).
+  void resolve(int band, int band_end, TileScratch<kWords>& tile, FurLayer& layer) const {
+    group_by_pixel(tile);
+    for (int y = band; y < band_end; ++y)
       for (int x = x0_; x < x1_; ++x) {
-        if (!tile.placed[pixel_index(x, y)]) continue;
-        const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
-        glm::vec3 color(0.0f);
-        float alpha = 0.0f, depth = 0.0f;
-        for (int s = 0; s < samples_; ++s) {
-          const Fragment f = tile.layers[base + s].resolve();
-          color += f.color, alpha += f.alpha, depth = std::max(depth, f.z);
-        }
-        const glm::vec3 straight = alpha > 0.0f ? color / alpha : glm::vec3(0.0f);
-        alpha /= samples_;
+        const int pixel = pixel_index(x, y);
+        const std::uint32_t begin = tile.starts[pixel], end = tile.starts[pixel + 1];
+        if (begin == end) continue;
+        const PixelValue v = tile.compositor.composite(
+            std::span<const PixelFragment<kWords>>(tile.by_pixel.data() + begin, end - begin), samples_);
+        const glm::vec3 straight = v.alpha > 0.0f ? v.color / v.alpha : glm::vec3(0.0f);
         for (int c = 0; c < 3; ++c) layer.rgba.at(x, y, c) = straight[c];
-        layer.rgba.at(x, y, 3) = alpha;
-        layer.coverage.at(x, y) = alpha;
-        layer.depth.at(x, y) = depth;
+        layer.rgba.at(x, y, 3) = v.alpha;
+        layer.coverage.at(x, y) = v.alpha;
+        layer.depth.at(x, y) = v.z;
       }
+  }
+
+  // A counting sort of the fragments by pixel, keeping their order within each.
+  static void group_by_pixel(TileScratch<kWords>& tile) {
+    const std::size_t pixels = static_cast<std::size_t>(kTile) * kTile;
+    tile.starts.assign(pixels + 1, 0);
+    for (const PixelFragment<kWords>& f : tile.fragments) ++tile.starts[f.pixel + 1];
+    for (std::size_t p = 0; p < pixels; ++p) tile.starts[p + 1] += tile.starts[p];
+    tile.by_pixel.resize(tile.fragments.size());
+    std::uint32_t* next = tile.starts.data();  // advanced while filling, then moved back below
+    for (const PixelFragment<kWords>& f : tile.fragments) tile.by_pixel[next[f.pixel]++] = f;
+    for (std::size_t p = pixels; p > 0; --p) tile.starts[p] = tile.starts[p - 1];
+    tile.starts[0] = 0;
   }
 
   const StrandRibbons& ribbons_;
@@ -165,25 +235,42 @@ class TileRaster {
   const int x0_, y0_, x1_, y1_;  // the tile's pixels, x0 <= x < x1, y0 <= y < y1
 };
 
-}  // namespace
-
-void rasterise_strands(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed,
-                       FurLayer& layer, const Progress& progress) {
-  progress.report(kStage, 0.0);
-  const TileBins bins(ribbons, layer.rgba.width, layer.rgba.height);
-  tbb::enumerable_thread_specific<TileSamples> tiles;
-  // A batch of tiles at a time, so that progress and cancel come often.
+// Every tile, a batch at a time so that progress and cancel come often.
+template <int kWords>
+void rasterise_tiles(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed,
+                     const TileBins& bins, FurLayer& layer, const Progress& progress) {
+  tbb::enumerable_thread_specific<TileScratch<kWords>> scratch;
   const int count = bins.tiles_x() * bins.tiles_y(), batch = 64;
   for (int begin = 0; begin < count; begin += batch) {
     const int end = std::min(count, begin + batch);
     tbb::parallel_for(begin, end, [&](int tile) {
       // Once cancelled, the rest of the batch is skipped: report() throws after it.
       if (progress.cancelled()) return;
-      TileRaster(ribbons, field, samples, seed, tile % bins.tiles_x(), tile / bins.tiles_x())
-          .render(bins, tiles.local(), layer);
+      TileRaster<kWords>(ribbons, field, samples, seed, tile % bins.tiles_x(), tile / bins.tiles_x())
+          .render(bins, scratch.local(), layer);
     });
     progress.report(kStage, static_cast<double>(end) / count);
   }
+}
+
+}  // namespace
+
+void rasterise_strands(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed,
+                       FurLayer& layer, const Progress& progress) {
+  if (samples < 1 || samples > kMaxCameraSamples) throw Error("renderer: camera samples must be 1 to 256 a pixel");
+  progress.report(kStage, 0.0);
+  const TileBins bins(ribbons, layer.rgba.width, layer.rgba.height);
+  if (samples <= SampleMask<1>::kMaxSamples)
+    rasterise_tiles<1>(ribbons, field, samples, seed, bins, layer, progress);
+  else
+    rasterise_tiles<kMaxCameraSamples / 64>(ribbons, field, samples, seed, bins, layer, progress);
+}
+
+std::uint64_t raster_thread_bytes(int samples) {
+  const std::uint64_t pixels = std::uint64_t(kTile) * kTile;
+  const std::uint64_t fragment =
+      samples <= SampleMask<1>::kMaxSamples ? sizeof(PixelFragment<1>) : sizeof(PixelFragment<kMaxCameraSamples / 64>);
+  return pixels * (samples * 3 * sizeof(float) + 1 + sizeof(std::uint32_t)) + 2 * kMaxFragments * fragment;
 }
 
 }  // namespace fur
