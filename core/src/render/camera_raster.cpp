@@ -41,7 +41,7 @@ struct TileScratch {
 
 // The most fragments a tile keeps at once; denser tiles are drawn in bands of
 // fewer rows, so that memory stays bounded however dense the fur.
-constexpr std::size_t kMaxFragments = std::size_t(1) << 16;
+constexpr std::size_t kMaxFragments = std::size_t(1) << 18;
 
 template <int kWords>
 class TileRaster {
