@@ -35,15 +35,28 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The process's user + system CPU seconds so far: on a shared machine a
+// fairer measure of the work than the wall clock.
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec * 1e-6;
+}
+
 struct Timings {
-  std::map<std::string, double> stage_seconds;
+  std::map<std::string, std::pair<double, double>> stage_seconds;  // wall, CPU
   std::string current;
   Clock::time_point since = Clock::now();
+  double cpu_since = cpu_seconds();
   void on(std::string_view stage) {
     const auto now = Clock::now();
-    if (!current.empty()) stage_seconds[current] += std::chrono::duration<double>(now - since).count();
+    const double cpu = cpu_seconds();
+    if (!current.empty()) {
+      stage_seconds[current].first += std::chrono::duration<double>(now - since).count();
+      stage_seconds[current].second += cpu - cpu_since;
+    }
     current = std::string(stage);
-    since = now;
+    since = now, cpu_since = cpu;
   }
 };
 
@@ -74,7 +87,8 @@ Result run(const char* name, int width, int height, float object_share, const fu
   std::printf("%s, lighting model %d: %dx%d, %zu strands, %zu lights, %d samples a pixel: %.2f s, peak memory %.0f MiB\n",
               name, static_cast<int>(settings.shade.lighting_model), width, height, strands.strand_count(),
               light_set.lights.size(), settings.render.samples, total, usage.ru_maxrss / 1024.0);
-  for (const auto& [stage, seconds] : t.stage_seconds) std::printf("  %-22s %6.2f s\n", stage.c_str(), seconds);
+  for (const auto& [stage, seconds] : t.stage_seconds)
+    std::printf("  %-22s %6.2f s, %6.2f s CPU\n", stage.c_str(), seconds.first, seconds.second);
   return {total, strands.strand_count()};
 }
 
