@@ -1,6 +1,6 @@
-// The camera rasteriser's quality and determinism on grown fur: how close the
-// fur layer at the default samples comes to a reference of 256 point samples
-// a pixel, and the same bytes on any thread count.
+// The camera rasteriser on grown fur: how close the fur layer at the default
+// samples comes to a reference of 256 point samples a pixel, the fringe at
+// the silhouette, tapering strands, and the same bytes on any thread count.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include <tbb/global_control.h>
 
 #include "fur/grow.hpp"
+#include "hand_strands.hpp"
 #include "fur/render.hpp"
 #include "mesh/depth_mesh.hpp"
 #include "render/fur_shadows.hpp"
@@ -52,6 +53,13 @@ Scene fur_dome() {
   s.lights = {{DirectionalLight{glm::normalize(glm::vec3(1, -0.5f, 0.6f)), glm::vec3(1.0f)}}};
   return s;
 }
+
+// The dome and its reference, made once for all the tests here.
+const Scene& dome() {
+  static const Scene scene = fur_dome();
+  return scene;
+}
+const FurLayer& dome_reference();
 
 FurLayer render_at(const Scene& s, int samples) {
   Settings settings;
@@ -128,6 +136,11 @@ FurLayer point_sampled_reference(const Scene& s) {
   return layer;
 }
 
+const FurLayer& dome_reference() {
+  static const FurLayer layer = point_sampled_reference(dome());
+  return layer;
+}
+
 // Peak signal-to-noise ratio (dB, peak 1) of a's premultiplied RGBA against
 // b's, over the pixels where either has fur (the empty frame would only
 // dilute the error).
@@ -155,9 +168,9 @@ double psnr(const FurLayer& a, const FurLayer& b) {
 constexpr double kPsnrBefore = 49.57;
 
 TEST(RenderQuality, DefaultSamplesComeAsCloseToTheReferenceAsBefore) {
-  const Scene s = fur_dome();
+  const Scene& s = dome();
   ASSERT_GT(s.strands.strand_count(), 1000u);
-  const FurLayer reference = point_sampled_reference(s);
+  const FurLayer& reference = dome_reference();
   const FurLayer layer = render_at(s, Settings{}.render.samples);
   // The scene has fur to compare, and empty frame around it.
   double coverage = 0.0;
@@ -170,13 +183,56 @@ TEST(RenderQuality, DefaultSamplesComeAsCloseToTheReferenceAsBefore) {
 }
 
 TEST(RenderQuality, SameBytesWithOneAndTwoThreads) {
-  const Scene s = fur_dome();
+  const Scene& s = dome();
   auto run = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     const FurLayer layer = render_at(s, Settings{}.render.samples);
     return std::make_tuple(layer.rgba.pixels, layer.depth.pixels, layer.coverage.pixels);
   };
   EXPECT_EQ(run(1), run(2));
+}
+
+// At the dome's silhouette, strands hang beyond the object over the empty
+// frame: a fringe of partly covered pixels outside the mask, as much of it as
+// the point-sampled reference has.
+TEST(RenderQuality, SilhouetteHasAFringeOfPartlyCoveredPixels) {
+  const Scene& s = dome();
+  const FurLayer layer = render_at(s, Settings{}.render.samples);
+  const FurLayer& reference = dome_reference();
+  double fringe = 0.0, reference_fringe = 0.0;
+  int partial = 0;
+  for (std::size_t i = 0; i < s.field.mask.pixel_count(); ++i) {
+    if (s.field.mask.pixels[i] > 0.0f) continue;
+    const float alpha = layer.coverage.pixels[i];
+    fringe += alpha, reference_fringe += reference.coverage.pixels[i];
+    partial += alpha > 0.02f && alpha < 0.9f;
+  }
+  EXPECT_GT(partial, 300);
+  EXPECT_NEAR(fringe, reference_fringe, 0.03 * reference_fringe);
+}
+
+// A strand that narrows from 4 pixels at its root to under one at its tip
+// covers less of each column toward the tip, about its width there.
+TEST(RenderQuality, TipsAreThinnerThanRoots) {
+  DepthField field{Image(64, 64, 1), Image(64, 64, 3), Image(64, 64, 1, 1.0f)};
+  for (std::size_t i = 0; i < field.normals.pixel_count(); ++i) field.normals.pixels[3 * i + 2] = 1.0f;
+  std::vector<glm::vec3> path;
+  for (int j = 0; j <= 8; ++j) path.push_back({8.0f + 6.0f * j, 32.0f, 5.0f});
+  Strands strands = strands_from({path}, 2.0f, 1.0f);
+  for (int j = 0; j <= 8; ++j) strands.points[strands.path_index(0, j)].w = 2.0f - 1.6f * j / 8.0f;
+  strands.set_phantoms(0);
+  const LightSet lights{{DirectionalLight{glm::vec3(0, 0, 1), glm::vec3(1.0f)}}};
+  const FurLayer layer = render_fur({field, strands, lights}, Settings{});
+  const auto column = [&](int x) {
+    float sum = 0.0f;
+    for (int y = 0; y < 64; ++y) sum += layer.coverage.at(x, y);
+    return sum;
+  };
+  // The width 2 r at the column's centre, r falling by 1.6 over the 48 pixels.
+  const auto width_at = [](float x) { return 2.0f * (2.0f - 1.6f * (x - 8.0f) / 48.0f); };
+  for (int x : {14, 24, 34}) EXPECT_NEAR(column(x), width_at(x + 0.5f), 0.08f * width_at(x + 0.5f)) << x;
+  EXPECT_GT(column(14), column(34));
+  EXPECT_GT(column(34), column(50));
 }
 
 }  // namespace
