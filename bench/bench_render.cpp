@@ -147,7 +147,7 @@ void scaling_table() {
 // Marschner et al. (1) or the physically based model (2).
 int main(int argc, char** argv) {
   const std::string only = argc > 1 ? argv[1] : "";
-  const int lighting_model = argc > 2 ? std::atoi(argv[2]) : fur::LightingModel::KajiyaKay;
+  const auto lighting_model = static_cast<fur::LightingModel>(argc > 2 ? std::atoi(argv[2]) : 0);  // the key's number
   const int size = fur::bench::kPreviewSize;
   // The preview is the dialog's quick render of the standard look: a tenth of
   // the strands (50,000 at 512 x 512), one sample a pixel, 8 lights.

@@ -40,7 +40,7 @@ inline void photo_like(int width, int height, float object_share, Image& rgb, Im
 inline void photo_like(int size, Image& rgb, Image& mask) { photo_like(size, size, kStandardObjectShare, rgb, mask); }
 
 // The standard scene's settings: 64 lights from the image plus a test light.
-inline Settings standard_settings(int lighting_model = LightingModel::KajiyaKay) {
+inline Settings standard_settings(LightingModel lighting_model = LightingModel::KajiyaKay) {
   Settings settings;
   settings.shade.lighting_model = lighting_model;
   // hair_density is per unit area (shorter edge = 1): 500,000 strands on the

@@ -43,7 +43,7 @@ const Inputs& inputs() {
   return all;
 }
 
-void shade(benchmark::State& state, int lighting_model, bool through_fur) {
+void shade(benchmark::State& state, fur::LightingModel lighting_model, bool through_fur) {
   fur::ShadeSettings settings;
   settings.lighting_model = lighting_model;
   const auto model = fur::make_hair_model(settings, fur::GrowSettings{}.fur_opacity);
@@ -62,7 +62,7 @@ void shade(benchmark::State& state, int lighting_model, bool through_fur) {
 
 // As the renderer calls them: eight lights a strand point through
 // shade_lights, the point's own work done once. Reports the time per light.
-void shade_eight(benchmark::State& state, int lighting_model) {
+void shade_eight(benchmark::State& state, fur::LightingModel lighting_model) {
   fur::ShadeSettings settings;
   settings.lighting_model = lighting_model;
   const auto model = fur::make_hair_model(settings, fur::GrowSettings{}.fur_opacity);

@@ -8,10 +8,10 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "fur/luminance.hpp"
+
 namespace fur::test {
 namespace {
-
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 glm::vec3 pixel(const Image& image, std::size_t i) {
   return {image.pixels[i * image.channels], image.pixels[i * image.channels + 1],
@@ -29,6 +29,8 @@ glm::dvec3 lab(glm::vec3 rgb) {
 }
 
 }  // namespace
+
+float luminance(glm::vec3 c) { return rec709_luminance(c.r, c.g, c.b); }
 
 Photo lit_sphere(int width, int height, glm::vec3 light, const Albedo& albedo) {
   Photo p{Image(width, height, 3), Image(width, height, 1)};

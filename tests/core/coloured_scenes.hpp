@@ -28,6 +28,9 @@ Photo lit_sphere(int width, int height, glm::vec3 light, glm::vec3 albedo);
 // RGB) whose upper left corner is (x, y).
 void paint_reflection(Photo& photo, int x, int y, int width, int height, glm::vec3 radiance);
 
+// The Rec. 709 luminance of a linear colour (rec709_luminance).
+float luminance(glm::vec3 c);
+
 // The mean colour over the object, each pixel weighted by the mask times
 // `alpha` (1 channel; none: the mask alone).
 glm::vec3 mean_color(const Image& rgb, const Image& mask, const Image* alpha = nullptr);

@@ -29,6 +29,8 @@ struct Furred {
   Image composite;
 };
 
+using test::luminance;
+
 Furred add_fur_to(const test::Photo& photo, const Settings& settings) {
   const FurMaps maps;
   const FurJob job{.photo = photo.rgb, .mask = photo.mask, .maps = maps, .settings = settings};
@@ -37,8 +39,6 @@ Furred add_fur_to(const test::Photo& photo, const Settings& settings) {
   return f;
 }
 
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
 // The fur's mean colour (alpha-weighted over the object) against the object's.
 double fur_delta_e(const test::Photo& photo, const Settings& settings) {
   const FurLayer& layer = add_fur_to(photo, settings).result.layer;
@@ -46,7 +46,7 @@ double fur_delta_e(const test::Photo& photo, const Settings& settings) {
                                           test::mean_color(layer.rgba, photo.mask, &layer.coverage));
 }
 
-class FurColorUnderColouredLight : public testing::TestWithParam<int> {};
+class FurColorUnderColouredLight : public testing::TestWithParam<LightingModel> {};
 
 TEST_P(FurColorUnderColouredLight, IsTheObjectsColourInThePhoto) {
   Settings s = defaults();
@@ -57,7 +57,8 @@ TEST_P(FurColorUnderColouredLight, IsTheObjectsColourInThePhoto) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryLightingModel, FurColorUnderColouredLight, testing::Values(0, 1, 2));
+INSTANTIATE_TEST_SUITE_P(EveryLightingModel, FurColorUnderColouredLight, testing::Values(LightingModel::KajiyaKay, LightingModel::Marschner,
+                                                                                   LightingModel::PhysicallyBased));
 
 TEST(FurColor, TheOldWayCountedTheLightTwice) {
   // The photo's colours blended back in full: the orange light tints twice,

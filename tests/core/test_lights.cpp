@@ -15,6 +15,7 @@
 #include <tbb/global_control.h>
 
 #include "fur/lights.hpp"
+#include "fur/luminance.hpp"
 
 namespace fur {
 namespace {
@@ -109,7 +110,7 @@ glm::dvec3 color_sum(const LightSet& set) {
 
 // Rec. 709 luminance: what the sampling orders its lights by.
 double brightness(const DirectionalLight& light) {
-  return 0.2126 * light.color.r + 0.7152 * light.color.g + 0.0722 * light.color.b;
+  return rec709_luminance(light.color.r, light.color.g, light.color.b);
 }
 
 const DirectionalLight& strongest(const LightSet& set) {

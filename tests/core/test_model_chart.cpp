@@ -58,7 +58,7 @@ std::uint8_t encode(float linear) {
 
 struct Column {
   const char* name;
-  int model;
+  LightingModel model;
   bool multiple_scattering;
 };
 

@@ -12,6 +12,7 @@
 #include "coloured_scenes.hpp"
 #include "fur/add_fur.hpp"
 #include "fur/error.hpp"
+#include "fur/luminance.hpp"
 #include "fur/reflectance.hpp"
 
 namespace fur {
@@ -21,9 +22,9 @@ const glm::vec3 kOrange(1.0f, 0.55f, 0.2f);
 
 LightSet lights_of(const test::Photo& photo) { return build_lights(photo.rgb, Settings{}.light); }
 
-glm::vec3 at(const Image& rgb, int x, int y) { return {rgb.at(x, y, 0), rgb.at(x, y, 1), rgb.at(x, y, 2)}; }
+using test::luminance;
 
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+glm::vec3 at(const Image& rgb, int x, int y) { return {rgb.at(x, y, 0), rgb.at(x, y, 1), rgb.at(x, y, 2)}; }
 
 // The mean of `rgb` over the pixels fully inside the mask where `where` holds.
 template <typename Where>
@@ -38,7 +39,7 @@ glm::vec3 mean_inside(const Image& rgb, const Image& mask, Where where) {
 
 TEST(IlluminantColor, IsTheLightsSumAtLuminanceOne) {
   LightSet lights{{{glm::vec3(0, 0, 1), glm::vec3(1.0f, 0.5f, 0.25f)}, {glm::vec3(1, 0, 0), glm::vec3(1.0f, 0.5f, 0.25f)}}};
-  const float lum = 0.2126f * 2.0f + 0.7152f * 1.0f + 0.0722f * 0.5f;
+  const float lum = rec709_luminance(2.0f, 1.0f, 0.5f);
   const glm::vec3 c = illuminant_color(lights);
   EXPECT_NEAR(c.r, 2.0f / lum, 1e-5f);
   EXPECT_NEAR(c.g, 1.0f / lum, 1e-5f);

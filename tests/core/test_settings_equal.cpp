@@ -52,6 +52,7 @@ TEST(SettingsEqual, EveryKeyBelongsToItsOwnGroupOnly) {
           if constexpr (std::is_same_v<Field, bool>) *value = !*value;
           else if constexpr (std::is_same_v<Field, std::string>) *value += "x";
           else if constexpr (std::is_same_v<Field, float>) *value = std::isnan(*value) ? 0.5f : *value + 1.0f;
+          else if constexpr (std::is_enum_v<Field>) *value = static_cast<Field>(static_cast<int>(*value) + 1);
           else *value += 1;
         },
         info.field_of(changed));

@@ -177,11 +177,12 @@ TEST(KajiyaKay, NeverNegative) {
 }
 
 // The settings key's numbers stay what presets and the thesis's table hold.
-static_assert(LightingModel::KajiyaKay == 0 && LightingModel::Marschner == 1 && LightingModel::PhysicallyBased == 2);
+static_assert(static_cast<int>(LightingModel::KajiyaKay) == 0 && static_cast<int>(LightingModel::Marschner) == 1 &&
+              static_cast<int>(LightingModel::PhysicallyBased) == 2);
 
 TEST(HairModelFactory, LightingModelZeroIsKajiyaKay) {
   ShadeSettings s;
-  s.lighting_model = 0;
+  s.lighting_model = static_cast<LightingModel>(0);
   const auto model = make_hair_model(s, GrowSettings{}.fur_opacity);
   ASSERT_NE(model, nullptr);
   EXPECT_NE(dynamic_cast<const KajiyaKay*>(model.get()), nullptr);
@@ -196,10 +197,10 @@ TEST(HairModelFactory, LightingModelZeroIsKajiyaKay) {
 
 TEST(HairModelFactory, LightingModelsOneAndTwoAreMarschnerAndPhysicallyBased) {
   ShadeSettings s;
-  s.lighting_model = 1;
+  s.lighting_model = static_cast<LightingModel>(1);
   const auto marschner = make_hair_model(s, GrowSettings{}.fur_opacity);
   EXPECT_NE(dynamic_cast<const MarschnerModel*>(marschner.get()), nullptr);
-  s.lighting_model = 2;
+  s.lighting_model = static_cast<LightingModel>(2);
   s.strand_variation = 0.0f;  // one fibre to build, not five
   const auto physical = make_hair_model(s, GrowSettings{}.fur_opacity);
   EXPECT_NE(dynamic_cast<const PhysicalHairModel*>(physical.get()), nullptr);
@@ -207,7 +208,7 @@ TEST(HairModelFactory, LightingModelsOneAndTwoAreMarschnerAndPhysicallyBased) {
 
 TEST(HairModelFactory, OtherLightingModelsThrowAClearError) {
   ShadeSettings s;
-  s.lighting_model = 3;
+  s.lighting_model = static_cast<LightingModel>(3);
   try {
     make_hair_model(s, GrowSettings{}.fur_opacity);
     FAIL() << "lighting_model 3 should not exist";
@@ -217,7 +218,7 @@ TEST(HairModelFactory, OtherLightingModelsThrowAClearError) {
     // The models by number and label, from the settings table.
     EXPECT_NE(message.find("0 Kajiya-Kay, 1 Marschner et al., 2 Physically based"), std::string::npos) << message;
   }
-  s.lighting_model = -1;
+  s.lighting_model = static_cast<LightingModel>(-1);
   EXPECT_THROW(make_hair_model(s, GrowSettings{}.fur_opacity), Error);
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "fur/luminance.hpp"
 #include "fur_scenario.hpp"
 #include "new_layer_expectations.hpp"
 #include "synthetic_scenes.hpp"
@@ -20,7 +21,7 @@ Scene sphere_scene() { return render_diffuse(Shape::sphere, kSize, {-1, -0.5f, 0
 Image grey_of(const Image& rgb) {
   Image grey(rgb.width, rgb.height, 1);
   for (std::size_t i = 0; i < grey.pixel_count(); ++i)
-    grey.pixels[i] = 0.2126f * rgb.pixels[3 * i] + 0.7152f * rgb.pixels[3 * i + 1] + 0.0722f * rgb.pixels[3 * i + 2];
+    grey.pixels[i] = fur::rec709_luminance(rgb.pixels[3 * i], rgb.pixels[3 * i + 1], rgb.pixels[3 * i + 2]);
   return grey;
 }
 

@@ -87,11 +87,13 @@ TEST(DialogLayout, EveryLightingModelHasItsSection) {
   std::set<int> sections;
   for (const DialogTab& tab : fur_dialog_tabs())
     for (const DialogSection& section : tab.sections)
-      if (section.lighting_model >= 0) sections.insert(section.lighting_model);
+      if (section.lighting_model) sections.insert(static_cast<int>(*section.lighting_model));
   const SettingInfo* model = find_setting("lighting_model");
   ASSERT_NE(model, nullptr);
   EXPECT_EQ(sections, std::set<int>(model->choices.begin(), model->choices.end()));
-  for (int choice : model->choices) EXPECT_NE(lighting_model_label(choice), "?");
+  // The menu shows the table's labels: one for each model.
+  ASSERT_EQ(model->choice_labels.size(), model->choices.size());
+  for (std::string_view label : model->choice_labels) EXPECT_FALSE(label.empty());
 }
 
 // Alt+letter reaches one widget: the mnemonics of the tab titles and the

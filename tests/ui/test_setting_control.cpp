@@ -127,14 +127,32 @@ TEST(SettingControl, TheLightingModelMenuNamesTheModels) {
   EXPECT_EQ(choices[2], (std::pair<int, std::string>{2, "Physically based"}));
 }
 
+// A choice without labels in the table shows its numbers.
+TEST(SettingControl, AChoiceWithoutLabelsShowsItsNumbers) {
+  const auto choices = bound("shadowmap_resolution").choices();
+  ASSERT_FALSE(choices.empty());
+  EXPECT_EQ(choices[0], (std::pair<int, std::string>{256, "256"}));
+}
+
+// The menu's value is the model's number in and out of the settings.
+TEST(SettingControl, TheLightingModelMenuReadsAndWritesTheModel) {
+  const BoundControl model = bound("lighting_model");
+  fur::Settings settings;
+  EXPECT_EQ(model.value(settings), 0.0);
+  model.set_value(settings, 2.0);
+  EXPECT_EQ(settings.shade.lighting_model, fur::LightingModel::PhysicallyBased);
+  settings.shade.lighting_model = fur::LightingModel::Marschner;
+  EXPECT_EQ(model.value(settings), 1.0);
+}
+
 // Only the chosen model's section is live; the others are greyed.
 TEST(SettingControl, SectionsForOneModelApplyWhileItIsChosen) {
   fur::Settings settings;
-  settings.shade.lighting_model = 1;
+  settings.shade.lighting_model = fur::LightingModel::Marschner;
   int live = 0, greyed = 0;
   for (const DialogTab& tab : fur_dialog_tabs())
     for (const DialogSection& section : tab.sections) {
-      if (section.lighting_model < 0) {
+      if (!section.lighting_model) {
         EXPECT_TRUE(section_applies(section, settings)) << section.title;
         continue;
       }

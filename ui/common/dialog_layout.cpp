@@ -104,9 +104,9 @@ constexpr SettingControl kSurface[] = {
 };
 constexpr DialogSection kLookSections[] = {
     {"Shading", kShading},
-    {"Kajiya-Kay", kKajiyaKay, 0},
-    {"Marschner et al.", kMarschner, 1},
-    {"Physically based", kPhysical, 2},
+    {"Kajiya-Kay", kKajiyaKay, LightingModel::KajiyaKay},
+    {"Marschner et al.", kMarschner, LightingModel::Marschner},
+    {"Physically based", kPhysical, LightingModel::PhysicallyBased},
     {"Surface under the fur", kSurface},
 };
 
@@ -169,14 +169,5 @@ constexpr DialogTab kGlassTabs[] = {
 
 std::span<const DialogTab> fur_dialog_tabs() { return kFurTabs; }
 std::span<const DialogTab> glass_dialog_tabs() { return kGlassTabs; }
-
-std::string_view lighting_model_label(int model) {
-  switch (model) {
-    case 0: return "Kajiya-Kay";
-    case 1: return "Marschner et al.";
-    case 2: return "Physically based";
-    default: return "?";
-  }
-}
 
 }  // namespace fur::ui

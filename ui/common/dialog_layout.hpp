@@ -5,8 +5,11 @@
 // The ranges, types and tooltips themselves come from the settings table.
 // Host-free, so that a test can check every key has its place.
 
+#include <optional>
 #include <span>
 #include <string_view>
+
+#include "fur/settings.hpp"
 
 namespace fur::ui {
 
@@ -28,9 +31,9 @@ struct SettingControl {
 struct DialogSection {
   std::string_view title;
   std::span<const SettingControl> controls;
-  // The section applies to one lighting model only (-1: to all); it is
+  // The section applies to this lighting model only (none: to all); it is
   // greyed out while another is chosen.
-  int lighting_model = -1;
+  std::optional<LightingModel> lighting_model;
 };
 
 struct DialogTab {
@@ -43,8 +46,5 @@ std::span<const DialogTab> fur_dialog_tabs();
 
 // The glass dialog: the glass keys and the shape recovery.
 std::span<const DialogTab> glass_dialog_tabs();
-
-// The labels of the lighting models, by value.
-std::string_view lighting_model_label(int model);
 
 }  // namespace fur::ui

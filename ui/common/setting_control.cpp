@@ -19,6 +19,7 @@ double read_field(const SettingInfo& info, const fur::Settings& settings) {
       [](auto* value) -> double {
         using V = std::remove_pointer_t<decltype(value)>;
         if constexpr (std::is_same_v<V, std::string>) return 0.0;
+        else if constexpr (std::is_enum_v<V>) return static_cast<double>(static_cast<int>(*value));
         else return static_cast<double>(*value);
       },
       info.field_of(const_cast<fur::Settings&>(settings)));
@@ -31,6 +32,7 @@ void write_field(const SettingInfo& info, fur::Settings& settings, double v) {
         if constexpr (std::is_same_v<V, float>) *value = static_cast<float>(v);
         else if constexpr (std::is_same_v<V, int>) *value = static_cast<int>(std::lround(v));
         else if constexpr (std::is_same_v<V, bool>) *value = v != 0.0;
+        else if constexpr (std::is_enum_v<V>) *value = static_cast<V>(std::lround(v));
       },
       info.field_of(settings));
 }
@@ -113,10 +115,13 @@ void BoundControl::set_auto(fur::Settings& settings, bool automatic, double slid
 }
 
 std::vector<std::pair<int, std::string>> BoundControl::choices() const {
+  // The table's label where the choice has one, else its number.
   std::vector<std::pair<int, std::string>> entries;
-  for (int choice : info->choices)
-    entries.emplace_back(choice, info->key == "lighting_model" ? std::string(lighting_model_label(choice))
-                                                                : std::to_string(choice));
+  for (std::size_t i = 0; i < info->choices.size(); ++i) {
+    const int choice = info->choices[i];
+    entries.emplace_back(choice, i < info->choice_labels.size() ? std::string(info->choice_labels[i])
+                                                                 : std::to_string(choice));
+  }
   return entries;
 }
 
@@ -133,7 +138,7 @@ void BoundControl::set_color(fur::Settings& settings, SrgbColor c) const {
 }
 
 bool section_applies(const DialogSection& section, const fur::Settings& settings) {
-  return section.lighting_model < 0 || section.lighting_model == settings.shade.lighting_model;
+  return !section.lighting_model || *section.lighting_model == settings.shade.lighting_model;
 }
 
 }  // namespace fur::ui

@@ -140,7 +140,7 @@ GtkWidget* SettingsPanel::section_frame(const DialogSection& section) {
     ++row;
   }
   gtk_widget_show_all(frame);
-  if (section.lighting_model >= 0) model_sections_.emplace_back(frame, &section);
+  if (section.lighting_model) model_sections_.emplace_back(frame, &section);
   return frame;
 }
 

@@ -87,13 +87,10 @@ struct GrowSettings {
   int seed = 1;                  // same seed, same fur
 };
 
-// The shading models lighting_model selects, by the numbers the settings key
-// takes (labels in the settings table). Unscoped inside a struct, so that the
-// names read LightingModel::Marschner and convert to the int the settings
-// table, the parsers and the dialogs hold.
-struct LightingModel {
-  enum : int { KajiyaKay = 0, Marschner = 1, PhysicallyBased = 2 };
-};
+// The shading models lighting_model selects. The numbers are the key's
+// values in preset files and settings strings; the settings table gives
+// each its label.
+enum class LightingModel : int { KajiyaKay = 0, Marschner = 1, PhysicallyBased = 2 };
 
 // Thesis section 4.4.
 struct ShadeSettings {
@@ -104,7 +101,7 @@ struct ShadeSettings {
   // blended back into the object's reflectance (fur/reflectance.hpp) the
   // fur takes: 0 the reflectance alone, 1 the photo as it is.
   float photo_detail = 0.0f;
-  int lighting_model = LightingModel::KajiyaKay;  // a LightingModel
+  LightingModel lighting_model = LightingModel::KajiyaKay;
   float strand_variation = 0.3f; // random variation of colour and roughness between strands (0: none)
   // Kajiya-Kay (4.22)
   float fur_diffuse_r = 0.3f, fur_diffuse_g = 0.3f, fur_diffuse_b = 0.3f;

@@ -16,12 +16,12 @@ enum class SettingType {
   number,   // a real number in [min, max]
   integer,  // a whole number in [min, max]
   toggle,   // 0 or 1
-  choice,   // one of a listed set of whole numbers
+  choice,   // one of a listed set of whole numbers (an int, or an enum of them)
   text,     // a file name or prefix
 };
 
 // Where a setting lives in a Settings struct.
-using SettingField = std::variant<float*, int*, bool*, std::string*>;
+using SettingField = std::variant<float*, int*, bool*, LightingModel*, std::string*>;
 
 struct SettingInfo {
   std::string_view key;
@@ -29,7 +29,7 @@ struct SettingInfo {
   SettingType type;
   double min = 0.0, max = 0.0;   // number and integer
   std::span<const int> choices;  // choice
-  std::span<const std::string_view> choice_labels;  // choice: a name for each, where they have one
+  std::span<const std::string_view> choice_labels;  // choice: a name for each, where they have one (dialogs show it)
   bool allows_auto = false;      // number: "auto" lets the stage decide (stored as NaN)
   bool from_thesis = true;       // false for keys added beyond appendix 7.2
   std::string_view unit;         // "relative", "degrees", ... or empty

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "fur/error.hpp"
 #include "settings/excerpt.hpp"
@@ -31,8 +32,9 @@ constexpr std::string_view kQuality = "Quality";
 constexpr std::string_view kGlass = "Glass";
 
 constexpr std::array<int, 5> kShadowmapSizes = {256, 512, 1024, 2048, 4096};
-constexpr std::array<int, 3> kLightingModels = {LightingModel::KajiyaKay, LightingModel::Marschner,
-                                                LightingModel::PhysicallyBased};
+constexpr std::array<int, 3> kLightingModels = {static_cast<int>(LightingModel::KajiyaKay),
+                                                static_cast<int>(LightingModel::Marschner),
+                                                static_cast<int>(LightingModel::PhysicallyBased)};
 constexpr std::array<std::string_view, 3> kLightingModelLabels = {"Kajiya-Kay", "Marschner et al.",
                                                                   "Physically based"};
 
@@ -369,7 +371,7 @@ void check_printable(std::string_view text) {
                   excerpt(text.substr(i, 1)) + " at position " + std::to_string(i + 1) + ")");
 }
 
-// Sets a bool or an int field (the field's kind decides).
+// Sets a bool, an int or an enum field (the field's kind decides).
 template <typename Field>
 void store_whole(Field* field, int value) {
   *field = static_cast<Field>(value);
@@ -450,7 +452,7 @@ void parse_setting(const SettingInfo& info, std::string_view text, Settings& set
       std::visit(
           [&](auto* f) {
             using V = std::remove_pointer_t<decltype(f)>;
-            if constexpr (std::is_same_v<V, int> || std::is_same_v<V, bool>) store_whole(f, value);
+            if constexpr (std::is_same_v<V, int> || std::is_same_v<V, bool> || std::is_enum_v<V>) store_whole(f, value);
           },
           field);
       return;

@@ -29,7 +29,7 @@ std::unique_ptr<HairModel> make_hair_model(const ShadeSettings& settings, float 
     case LightingModel::Marschner: return std::make_unique<MarschnerModel>(settings);
     case LightingModel::PhysicallyBased: return std::make_unique<PhysicalHairModel>(settings, strand_opacity);
     default:
-      throw Error("lighting_model " + std::to_string(settings.lighting_model) +
+      throw Error("lighting_model " + std::to_string(static_cast<int>(settings.lighting_model)) +
                   " is not a shading model: " + known_models());
   }
 }
