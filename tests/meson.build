@@ -128,7 +128,8 @@ if get_option('cli') and gimp_dep.found()
   # GIMP 2.10 also: the last values of interactive runs (kept by the plug-in
   # itself), the GTK 2 dialog and undo in gimp-2.10's interface.
   test('gimp_plugin', executable('test_gimp_plugin', gimp_batch_tests, gimp_harness,
-      files('gimp/test_plugin_run_modes.cpp', 'gimp/test_plugin_dialog.cpp', 'gimp/test_plugin_undo.cpp'),
+      files('gimp/test_plugin_run_modes.cpp', 'gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp',
+        'gimp/test_plugin_undo.cpp'),
       include_directories : include_directories('core'),
       cpp_args : ['-DFUR_GIMP_MAJOR=2',
         '-DFUR_GIMP_TEST_HELPERS="' + meson.current_source_dir() / 'gimp' / 'fur_test.scm' + '"'],
@@ -149,7 +150,7 @@ if get_option('cli') and gimp3_dep.found()
   endif
   # GIMP 3 also: the GTK 3 dialog, its last values kept by GIMP's config.
   test('gimp3_plugin', executable('test_gimp3_plugin', gimp_batch_tests, gimp_harness,
-      files('gimp/test_plugin_dialog.cpp'),
+      files('gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp'),
       include_directories : include_directories('core'),
       cpp_args : ['-DFUR_GIMP_MAJOR=3',
         '-DFUR_GIMP_TEST_HELPERS="' + meson.current_source_dir() / 'gimp' / 'fur_test3.scm' + '"'],

@@ -1,22 +1,26 @@
 // The dialogs in GIMP with its interface (under Xvfb), as a user meets
 // them: Filters > Render > Fur... (and Glass...) opens the dialog, whose live
 // preview shows the fur (the glass) over the photo; switching the preview off
-// shows the photo without it. The tests then pick a preset (fur), type a new
+// shows the photo without it, which is how the test finds the preview on the
+// screenshot (preview_on_screen.hpp). The tests then pick a preset (fur), type a new
 // value for a setting, press OK and find the new layer, rendered with that
 // value, and the preset and the value among the stored last values (GIMP
 // 2.10: the procedure's data; GIMP 3: its config's last values, which the
 // next run's dialog opens on). The screenshots are kept as plugin_dialog.png
-// and glass_dialog.png in the test's working folder, to be looked at.
+// and glass_dialog.png (with the preview off: plugin_dialog_off.png,
+// glass_dialog_off.png) in the test's working folder, to be looked at.
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "fur_scenario.hpp"
+#include "preview_on_screen.hpp"
 #include "synthetic_scenes.hpp"
 #include "virtual_display.hpp"
 
@@ -116,17 +120,6 @@ bool wait_for_text(const std::filesystem::path& log, const std::string& text, Pr
   return false;
 }
 
-// GIMP paints the preview black until the first frame comes: pure black
-// pixels where the preview stands (the dialog's upper left), which neither
-// the photo nor the fur has.
-bool preview_is_black(const ExportedLayer& screen) {
-  int black = 0;
-  for (int y = 0; y < screen.height * 6 / 10; ++y)
-    for (int x = 0; x < screen.width * 4 / 10; ++x)
-      black += screen.value(x, y, 0) == 0.0f && screen.value(x, y, 1) == 0.0f && screen.value(x, y, 2) == 0.0f;
-  return black > 1000;
-}
-
 // The user at the keyboard and the screen of the virtual display.
 class Desk {
  public:
@@ -158,15 +151,16 @@ class Desk {
     return std::filesystem::exists(file) ? read_exported_layer(file) : ExportedLayer{};
   }
 
-  // Screenshots until two in a row, a second apart, are the same and the
-  // preview shows a picture (the preview has finished refining), at most `limit`.
-  ExportedLayer settled(const std::string& window, const std::string& name, std::chrono::seconds limit) {
+  // Screenshots until two in a row, a second apart, are the same and
+  // `ready` holds for it, at most `limit`; the last one.
+  ExportedLayer settled(const std::string& window, const std::string& name, std::chrono::seconds limit,
+                        const std::function<bool(const ExportedLayer&)>& ready = {}) {
     ExportedLayer last = screenshot(window, name);
     const auto deadline = std::chrono::steady_clock::now() + limit;
     while (std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(1s);
       ExportedLayer now = screenshot(window, name);
-      if (!now.values.empty() && now.values == last.values && !preview_is_black(now)) return now;
+      if (!now.values.empty() && now.values == last.values && (!ready || ready(now))) return now;
       last = std::move(now);
     }
     return last;
@@ -176,19 +170,6 @@ class Desk {
   Environment env_;
   const ScratchDir& dir_;
 };
-
-// Pixels whose colour differs by more than a tenth of the range.
-int differing_pixels(const ExportedLayer& a, const ExportedLayer& b) {
-  if (a.width != b.width || a.height != b.height || a.values.empty()) return -1;
-  int count = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x) {
-      float difference = 0;
-      for (int c = 0; c < 3; ++c) difference += std::fabs(a.value(x, y, c) - b.value(x, y, c));
-      count += difference > 0.3f;
-    }
-  return count;
-}
 
 // The farthest a pixel with fur is from the selection, growing it pixel by pixel.
 int fur_reach(const ExportedLayer& fur) {
@@ -211,6 +192,7 @@ class OpenDialog {
     const Scene scene = render_diffuse(Shape::sphere, kSize, {-1, -0.5f, 0.6f}, 0.1f);
     const auto photo = dir_.file("dialog-photo.png");
     write_sample(photo, scene.rgb, SampleFormat::png8);
+    photo_ = read_exported_layer(photo);
     Environment environment = gimp_profile().environment();
     environment["DISPLAY"] = display_.name();
     std::vector<std::string> args{"--no-splash"};
@@ -222,20 +204,42 @@ class OpenDialog {
   }
 
   std::filesystem::path log() const { return dir_.file("gimp.log"); }
+
+  // A screenshot kept in the test's working folder, to be looked at.
+  void keep(const std::string& screenshot, const std::string& as) const {
+    if (std::filesystem::exists(dir_.file(screenshot)))
+      std::filesystem::copy_file(dir_.file(screenshot), std::filesystem::absolute(as),
+                                 std::filesystem::copy_options::overwrite_existing);
+  }
   const std::string& window() const { return window_; }
   Desk& desk() { return *desk_; }
   const ScratchDir& dir() const { return dir_; }
 
-  // The preview refined, kept as `artefact`, against the preview switched off.
-  int preview_difference(const char* artefact) {
-    const ExportedLayer with = desk_->settled(window_, "with.png", 120s);
-    if (with.values.empty() || preview_is_black(with)) return -1;
-    std::filesystem::copy_file(dir_.file("with.png"), std::filesystem::absolute(artefact),
-                               std::filesystem::copy_options::overwrite_existing);
-    desk_->press(window_, "alt+p");  // "Preview"
-    const ExportedLayer without = desk_->settled(window_, "without.png", 30s);
+  // Switches the preview off, finds the photo it then shows on the screen,
+  // switches it on again and reads what it shows there once it holds still
+  // and is no longer black (at most two minutes). Kept as `name`.png and,
+  // switched off, `name`_off.png. Nothing when the preview switched off
+  // shows no photo.
+  std::optional<PreviewReading> preview_reading(const std::string& name, double reach) {
+    // A key pressed while the new window still takes its place may be lost:
+    // the dialog first holds still, and a second press follows if the first
+    // showed no photo (found, the preview is off whichever press switched it).
+    desk_->settled(window_, "opened.png", 60s);
+    std::optional<ScreenPoint> corner;
+    for (int press = 0; press < 2 && !corner; ++press) {
+      desk_->press(window_, "alt+p");  // "Preview"
+      corner = find_photo(desk_->settled(window_, "preview-off.png", 30s), photo_);
+    }
+    keep("preview-off.png", name + "_off.png");
+    if (!corner) return std::nullopt;
     desk_->press(window_, "alt+p");
-    return differing_pixels(with, without);
+    const auto reading = [&](const ExportedLayer& screen) {
+      return read_preview(screen, *corner, photo_, kSelection, reach);
+    };
+    const ExportedLayer on = desk_->settled(window_, "preview-on.png", 120s,
+                                            [&](const ExportedLayer& screen) { return reading(screen).black < 0.01; });
+    keep("preview-on.png", name + ".png");
+    return reading(on);
   }
 
   // Picks the preset menu's next entry (Alt+S, Down: the first shipped
@@ -268,6 +272,7 @@ class OpenDialog {
  private:
   std::string title_;
   ScratchDir dir_;
+  ExportedLayer photo_;  // as GIMP opened it
   VirtualDisplay display_;
   std::unique_ptr<Process> gimp_;
   std::unique_ptr<Desk> desk_;
@@ -277,17 +282,17 @@ class OpenDialog {
 TEST(PluginDialog, PreviewShowsFurAndOkRendersThePresetWithTheChangedSetting) {
   OpenDialog dialog("plug-in-fur", "Fur", kDialogSettings);
   ASSERT_FALSE(dialog.window().empty()) << "no dialog \"Fur\" appeared\n" << file_text(dialog.log());
-  // The fur covers about a third of the 256x256 preview; the status text
-  // that changes with it is a few hundred pixels.
-  if (gimp_version().major < 3) {
-    EXPECT_GT(dialog.preview_difference("plugin_dialog.png"), 5000) << "the preview shows no fur";
-  } else {
-    // GIMP 3's fur preview still shows no frame (black, "Rendering..."), and
-    // the black check above it does not see that on GIMP 3's grey screenshot:
-    // until both are mended the preview is only kept for looking at.
-    dialog.preview_difference("plugin_dialog.png");
-    std::cout << "GIMP 3: the fur dialog's live preview is not checked yet\n";
-  }
+  // The fur covers the selection, a third of the 256x256 preview: many
+  // pixels well inside it change (about 0.6 of them, quick or full pass),
+  // not to one flat colour, while beyond the strands' reach the photo shows
+  // as it is. A black preview or the bare photo fails.
+  const std::optional<PreviewReading> preview = dialog.preview_reading("plugin_dialog", strand_reach(kSize));
+  ASSERT_TRUE(preview) << "the preview switched off does not show the photo";
+  std::cout << "fur preview: " << *preview << "\n";
+  EXPECT_LT(preview->black, 0.01) << *preview;
+  EXPECT_GT(preview->changed_inside, 0.3) << "the preview shows no fur: " << *preview;
+  EXPECT_GT(preview->luminance_spread_inside, 0.02) << "the preview shows one flat colour: " << *preview;
+  EXPECT_GT(preview->photo_outside, 0.95) << "the preview shows no photo around the fur: " << *preview;
 
   // The first shipped preset (black-mink, in name order), then Alt+L
   // reaches "Length" on the first page.
@@ -319,7 +324,14 @@ TEST(PluginDialog, PreviewShowsFurAndOkRendersThePresetWithTheChangedSetting) {
 TEST(PluginDialog, GlassPreviewShowsGlassAndOkRendersTheChangedSetting) {
   OpenDialog dialog("plug-in-fur-glass", "Glass", "");
   ASSERT_FALSE(dialog.window().empty()) << "no dialog \"Glass\" appeared\n" << file_text(dialog.log());
-  EXPECT_GT(dialog.preview_difference("glass_dialog.png"), 2000) << "the preview shows no glass";
+  // The glass bends the photo inside the selection and leaves it as it is
+  // a few pixels beyond (the rounded edge).
+  const std::optional<PreviewReading> preview = dialog.preview_reading("glass_dialog", 8.0);
+  ASSERT_TRUE(preview) << "the preview switched off does not show the photo";
+  std::cout << "glass preview: " << *preview << "\n";
+  EXPECT_LT(preview->black, 0.01) << *preview;
+  EXPECT_GT(preview->changed_inside, 0.2) << "the preview shows no glass: " << *preview;
+  EXPECT_GT(preview->photo_outside, 0.95) << "the preview shows no photo around the glass: " << *preview;
 
   // Alt+T reaches "Refraction" on the first page.
   const GimpRun run = dialog.set_and_accept("alt+t", "40");

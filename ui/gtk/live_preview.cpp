@@ -6,6 +6,12 @@
 #include "toolkit.hpp"
 
 namespace fur::ui {
+namespace {
+
+// Room for the longest status the preview shows itself ("Quick preview, refining...").
+constexpr int kStatusChars = 26;
+
+}  // namespace
 
 LivePreview::LivePreview(DrawableRef drawable, std::span<const fur::PreviewView> views, ReadPreviewSource read)
     : feed_(views, std::move(read),
@@ -34,8 +40,14 @@ LivePreview::LivePreview(DrawableRef drawable, std::span<const fur::PreviewView>
   gimp_int_combo_box_set_active(GIMP_INT_COMBO_BOX(combo), 0);
   gtk_label_set_mnemonic_widget(GTK_LABEL(label), combo);
   gimp_help_set_help_data(combo, kViewTooltip, nullptr);
+  // A status of fixed width (the full text in its tooltip): GTK 3 would
+  // otherwise widen the dialog and re-allocate the preview whenever the text
+  // grows, and GIMP paints a re-allocated preview black.
   status_ = gtk_label_new("");
   align_label(status_, 1.0);
+  gtk_label_set_ellipsize(GTK_LABEL(status_), PANGO_ELLIPSIZE_END);
+  gtk_label_set_width_chars(GTK_LABEL(status_), kStatusChars);
+  gtk_label_set_max_width_chars(GTK_LABEL(status_), kStatusChars);
   gtk_box_pack_start(GTK_BOX(row), label, FALSE, FALSE, 0);
   gtk_box_pack_start(GTK_BOX(row), combo, FALSE, FALSE, 0);
   gtk_box_pack_start(GTK_BOX(row), status_, TRUE, TRUE, 0);
@@ -55,11 +67,14 @@ LivePreview::~LivePreview() {
 
 void LivePreview::show(const fur::Settings& settings) {
   feed_.set_settings(settings);
+  changed_ = true;
   request();
 }
 
 void LivePreview::reload() {
   feed_.reload();
+  shown_ = {};
+  changed_ = true;
   request();
 }
 
@@ -67,12 +82,36 @@ void LivePreview::request() {
   if (!gimp_preview_get_update(GIMP_PREVIEW(preview_))) return;
   int width = 0, height = 0;
   gimp_preview_get_size(GIMP_PREVIEW(preview_), &width, &height);
-  if (const std::optional<std::string> status = feed_.request(width, height)) set_status(*status);
+  const std::optional<std::string> status = feed_.request(width, height);
+  if (!status) return;
+  if (width != asked_width_ || height != asked_height_) shown_ = {};  // a frame of another size
+  changed_ = false;
+  asked_width_ = width, asked_height_ = height;
+  set_status(*status);
+}
+
+// GIMP emits "invalidated" (having painted the area black) when the preview
+// is switched on and whenever it is re-allocated, which GTK 3 does for any
+// change of the dialog's layout. Rendering again each time would cancel the
+// render under way again and again; the shown frame is painted instead, as
+// long as it is still what was asked for at this size.
+void LivePreview::refresh() {
+  int width = 0, height = 0;
+  gimp_preview_get_size(GIMP_PREVIEW(preview_), &width, &height);
+  if (changed_ || width != asked_width_ || height != asked_height_) return request();
+  if (!gimp_preview_get_update(GIMP_PREVIEW(preview_)) || !shown_) return;
+  paint(shown_);
+  set_status(shown_status_);
 }
 
 void LivePreview::paint_delivered() {
   const std::optional<PreviewFeed::Delivery> delivered = feed_.take();
-  if (!delivered) return;
+  if (!delivered) {
+    shown_ = {};  // take() may have dropped the frame it pointed into
+    return;
+  }
+  shown_ = delivered->picture;
+  shown_status_ = delivered->status;
   if (!delivered->picture) return set_status(delivered->status);
   if (!gimp_preview_get_update(GIMP_PREVIEW(preview_))) return;
   paint(delivered->picture);
@@ -86,14 +125,18 @@ void LivePreview::paint(PreviewPicture picture) {
                          picture.first, picture.stride);
 }
 
-void LivePreview::set_status(const std::string& text) { gtk_label_set_text(GTK_LABEL(status_), text.c_str()); }
+void LivePreview::set_status(const std::string& text) {
+  gtk_label_set_text(GTK_LABEL(status_), text.c_str());
+  gtk_widget_set_tooltip_text(status_, text.empty() ? nullptr : text.c_str());
+}
 
-void LivePreview::invalidated(GtkWidget*, LivePreview* preview) { preview->request(); }
+void LivePreview::invalidated(GtkWidget*, LivePreview* preview) { preview->refresh(); }
 
 void LivePreview::view_chosen(GtkWidget* combo, LivePreview* preview) {
   gint index = 0;
   if (!gimp_int_combo_box_get_active(GIMP_INT_COMBO_BOX(combo), &index)) return;
   preview->feed_.set_view(static_cast<std::size_t>(index));
+  preview->changed_ = true;
   preview->request();
 }
 

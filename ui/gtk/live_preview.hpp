@@ -34,6 +34,7 @@ class LivePreview {
 
  private:
   void request();
+  void refresh();
   void paint_delivered();
   void paint(PreviewPicture picture);
   void set_status(const std::string& text);
@@ -53,6 +54,13 @@ class LivePreview {
   GtkWidget* preview_ = nullptr;
   GtkWidget* status_ = nullptr;
   guint photo_idle_ = 0;  // the photo waiting to be painted after GIMP's own "preview off"
+
+  // What was last asked for and shown, so that GIMP's "invalidated" after a
+  // mere resize paints the frame again instead of rendering it again.
+  bool changed_ = true;  // settings, view or inputs changed since the last request
+  int asked_width_ = 0, asked_height_ = 0;
+  PreviewPicture shown_;  // the newest frame taken (valid until the next take or reload)
+  std::string shown_status_;
 };
 
 }  // namespace fur::ui
