@@ -235,5 +235,31 @@ TEST(RenderQuality, TipsAreThinnerThanRoots) {
   EXPECT_GT(column(34), column(50));
 }
 
+// A tile far denser than the rasteriser keeps fragments of at once (2000
+// strands across one 32-pixel tile, about 400,000 fragments) is drawn in
+// bands of rows: every row is still drawn once, so the stack is opaque and
+// of one colour everywhere.
+TEST(RenderQuality, DenseTileIsDrawnWhole) {
+  DepthField field{Image(32, 32, 1), Image(32, 32, 3), Image(32, 32, 1, 1.0f)};
+  for (std::size_t i = 0; i < field.normals.pixel_count(); ++i) field.normals.pixels[3 * i + 2] = 1.0f;
+  std::vector<std::vector<glm::vec3>> paths;
+  for (int k = 0; k < 2000; ++k) {
+    const float y = 2.0f + 28.0f * k / 2000, z = 1.0f + 0.01f * (k % 997);
+    paths.push_back({{-2, y, z}, {8, y, z}, {18, y, z}, {28, y, z}, {38, y, z}});
+  }
+  const Strands strands = strands_from(paths, 1.5f, 0.5f);
+  const LightSet lights{{DirectionalLight{glm::vec3(0, 0, 1), glm::vec3(1.0f)}}};
+  Settings settings;
+  settings.shade.strand_variation = 0.0f;  // every strand the same colour
+  const FurLayer layer = render_fur({field, strands, lights}, settings);
+  const float green = layer.rgba.at(16, 16, 1);
+  EXPECT_GT(green, 0.0f);
+  for (int y = 4; y < 28; ++y)
+    for (int x = 2; x < 30; ++x) {
+      ASSERT_GT(layer.rgba.at(x, y, 3), 0.99f) << x << ", " << y;
+      ASSERT_NEAR(layer.rgba.at(x, y, 1), green, 0.02f * green) << x << ", " << y;
+    }
+}
+
 }  // namespace
 }  // namespace fur
