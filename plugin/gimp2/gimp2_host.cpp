@@ -102,11 +102,4 @@ void Gimp2Host::add_layer(const NewLayer& layer) {
   added_ = created;
 }
 
-void Gimp2Host::progress_start(const std::string& text) { gimp_progress_init(text.c_str()); }
-void Gimp2Host::progress_text(const std::string& text) { gimp_progress_set_text(text.c_str()); }
-void Gimp2Host::progress_update(double fraction) { gimp_progress_update(fraction); }
-void Gimp2Host::progress_end() { gimp_progress_end(); }
-
-std::filesystem::path Gimp2Host::gimp_directory() const { return ::gimp_directory(); }
-
 }  // namespace fur::plugin

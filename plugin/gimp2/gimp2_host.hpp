@@ -8,7 +8,7 @@
 
 #include "arguments.hpp"
 #include "canvas_pixels.hpp"
-#include "host.hpp"
+#include "gimp_host.hpp"
 
 namespace fur::plugin {
 
@@ -27,7 +27,7 @@ MapItems map_items(const FurArguments& arguments);
 // A drawable's pixels and where it sits, for the shared pixel code.
 DrawablePixels pixels_of(gint32 drawable);
 
-class Gimp2Host final : public Host {
+class Gimp2Host final : public GimpHost {
  public:
   // `layer` from photo_layer; `maps` from map_items (none for plug-in-fur-glass).
   Gimp2Host(gint32 image, gint32 layer, MapItems maps = {});
@@ -38,11 +38,6 @@ class Gimp2Host final : public Host {
   fur::Image read_object_mask(const ToolWording& wording) const override;
   MapImages read_maps() const override;
   void add_layer(const NewLayer& layer) override;
-  void progress_start(const std::string& text) override;
-  void progress_text(const std::string& text) override;
-  void progress_update(double fraction) override;
-  void progress_end() override;
-  std::filesystem::path gimp_directory() const override;
 
   // The layer add_layer added; -1 before.
   gint32 added_layer() const { return added_; }

@@ -151,11 +151,4 @@ void Gimp3Host::add_layer(const NewLayer& layer) {
   added_ = created;
 }
 
-void Gimp3Host::progress_start(const std::string& text) { gimp_progress_init(text.c_str()); }
-void Gimp3Host::progress_text(const std::string& text) { gimp_progress_set_text(text.c_str()); }
-void Gimp3Host::progress_update(double fraction) { gimp_progress_update(fraction); }
-void Gimp3Host::progress_end() { gimp_progress_end(); }
-
-std::filesystem::path Gimp3Host::gimp_directory() const { return ::gimp_directory(); }
-
 }  // namespace fur::plugin

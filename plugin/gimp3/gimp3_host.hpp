@@ -5,7 +5,7 @@
 #include <libgimp/gimp.h>
 
 #include "canvas_pixels.hpp"
-#include "host.hpp"
+#include "gimp_host.hpp"
 
 namespace fur::plugin {
 
@@ -33,7 +33,7 @@ DrawablePixels pixels_of(GimpDrawable* drawable);
 // The layer 'Background', the channel 'Density', ...
 std::string quoted_name(GimpItem* item);
 
-class Gimp3Host final : public Host {
+class Gimp3Host final : public GimpHost {
  public:
   // `layer` from photo_layer; `maps` checked with check_maps.
   Gimp3Host(GimpImage* image, GimpLayer* layer, MapDrawables maps = {});
@@ -44,11 +44,6 @@ class Gimp3Host final : public Host {
   fur::Image read_object_mask(const ToolWording& wording) const override;
   MapImages read_maps() const override;
   void add_layer(const NewLayer& layer) override;
-  void progress_start(const std::string& text) override;
-  void progress_text(const std::string& text) override;
-  void progress_update(double fraction) override;
-  void progress_end() override;
-  std::filesystem::path gimp_directory() const override;
 
   // The layer add_layer added; null before.
   GimpLayer* added_layer() const { return added_; }
