@@ -45,7 +45,9 @@ class FreshStages final : public StageSource {
   const FurJob& job_;
   std::optional<DepthField> field_;
   std::optional<Strands> strands_;
-  std::size_t light_count_ = 0;  // of the lights last built: what the render will shade by
+  // Of the lights last built: what the render will shade by (run_fur_stages
+  // builds the lights before it grows the strands).
+  std::size_t light_count_ = 0;
 };
 
 }  // namespace
