@@ -68,8 +68,8 @@ TEST(Glass, WithoutRefractionOrBlurTheObjectShowsTheFill) {
     for (int x = 0; x < 64; ++x) {
       const bool inside = scene.mask.at(x, y) > 0.0f;
       ASSERT_EQ(glass.at(x, y, 3), inside ? 1.0f : 0.0f);
-      if (inside)
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(glass.at(x, y, c), fill.at(x, y, c), 1e-6f) << x << "," << y;
+      if (!inside) continue;
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(glass.at(x, y, c), fill.at(x, y, c), 1e-6f) << x << "," << y;
     }
 }
 
