@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "common/debug_check.hpp"
@@ -53,15 +56,69 @@ StrandLook strand_look(std::size_t strand, const glm::vec3& base, const Settings
   return {glm::clamp(base * brightness * tint, glm::vec3(0.0f), glm::vec3(1.0f)), roughness, random.uniform()};
 }
 
-void shade_strand(const RenderScene& scene, const Settings& settings, const HairModel& model,
-                  const LightSampler& sampler, const FurShadows& shadows, std::size_t strand,
+// Strands are shaded a batch at a time in three passes: every point of the
+// batch chooses its lights, the shadow maps are read light by light, and then
+// the points are shaded. Point by point, each lookup went to another of the
+// lights' maps (up to 256 MiB together) and nearly always missed the cache;
+// read light by light, the batch's neighbouring strands fall in a few cells of
+// each map, which stay in cache. A batch holds about this many lookups.
+constexpr std::size_t kBatchLookups = 16384;
+
+// One batch's lights and their lookups, kept per thread from batch to batch.
+struct BatchScratch {
+  std::vector<glm::vec3> positions;     // per point of the batch, strand by strand
+  std::vector<LightChoice> choices;     // samples() per point
+  std::vector<float> lit;               // the transmittance of each choice
+  std::vector<std::uint32_t> by_light;  // choices ordered by their light (and by position in choices)
+  std::vector<std::uint32_t> light_begin;
+};
+
+// Pass 1: the points' positions and their stratified light choices, with the
+// point's random offset drawn in the order the strand's points come.
+void choose_lights(const RenderScene& scene, const Settings& settings, const LightSampler& sampler,
+                   std::size_t first_strand, std::size_t end_strand, BatchScratch& batch) {
+  const Strands& strands = scene.strands;
+  const int samples = sampler.samples();
+  batch.positions.clear(), batch.choices.clear();
+  for (std::size_t strand = first_strand; strand < end_strand; ++strand) {
+    Random random(strand, 3, settings.grow.seed);
+    for (int j = 0; j <= strands.segments; ++j) {
+      batch.positions.emplace_back(strands.path_point(strand, j));
+      const float xi = random.uniform();
+      for (int k = 0; k < samples; ++k) batch.choices.push_back(sampler.choose(k, xi));
+    }
+  }
+}
+
+// Pass 2: every choice's transmittance, the lookups grouped by light (a
+// counting sort, so that they keep the order of the points within a light).
+void look_up_shadows(const FurShadows& shadows, std::size_t lights, int samples, BatchScratch& batch) {
+  const std::size_t count = batch.choices.size();
+  batch.light_begin.assign(lights + 1, 0);
+  for (const LightChoice& c : batch.choices) ++batch.light_begin[c.light + 1];
+  for (std::size_t l = 0; l < lights; ++l) batch.light_begin[l + 1] += batch.light_begin[l];
+  batch.by_light.resize(count);
+  for (std::size_t e = 0; e < count; ++e) batch.by_light[batch.light_begin[batch.choices[e].light]++] = e;
+  batch.lit.resize(count);
+  std::size_t e = 0;
+  for (std::size_t l = 0; l < lights; ++l)
+    for (const std::size_t end = batch.light_begin[l]; e < end; ++e) {
+      const std::uint32_t choice = batch.by_light[e];
+      // 0 also behind the object's surface, where no light arrives at all.
+      batch.lit[choice] = shadows.transmittance(l, batch.positions[choice / samples]);
+      FUR_DCHECK(batch.lit[choice] >= 0.0f && batch.lit[choice] <= 1.0f);
+    }
+}
+
+// Pass 3: one strand's points, from their chosen lights and transmittances;
+// `point` is the strand's first point in the batch.
+void shade_strand(const RenderScene& scene, const Settings& settings, const HairModel& model, int samples,
+                  const BatchScratch& batch, std::size_t point, std::size_t strand,
                   BulkVector<glm::vec3>& radiance) {
   const Strands& strands = scene.strands;
   const StrandLook look = strand_look(strand, root_color(scene, settings.shade, strands.root(strand)), settings);
-  Random random(strand, 3, settings.grow.seed);
-  for (int j = 0; j <= strands.segments; ++j) {
+  for (int j = 0; j <= strands.segments; ++j, ++point) {
     const std::size_t i = strands.path_index(strand, j);
-    const glm::vec3 p(strands.points[i]);
     const glm::vec3 along = glm::vec3(strands.points[i + 1]) - glm::vec3(strands.points[i - 1]);
     const float length = glm::length(along);
     const HairGeometry geometry{.tangent = length > 0.0f ? along / length : glm::vec3(0, 0, 1),
@@ -70,21 +127,19 @@ void shade_strand(const RenderScene& scene, const Settings& settings, const Hair
                                 .roughness_scale = look.roughness_scale,
                                 .strand_random = look.random};
     FUR_DCHECK(is_unit(geometry.tangent) && is_unit(geometry.to_eye));
-    const float xi = random.uniform();
     // The lights that reach the point, shaded a batch at a time (the model
     // does the point's own share of the work once a batch).
     std::array<LightArrival, kLightBatch> arrivals;
     std::array<glm::vec3, kLightBatch> weights, scales;
     glm::vec3 sum(0.0f);
-    for (int first = 0; first < sampler.samples(); first += kLightBatch) {
+    const std::size_t choices = point * samples;
+    for (int first = 0; first < samples; first += kLightBatch) {
       std::size_t count = 0;
-      for (int k = first; k < std::min(sampler.samples(), first + kLightBatch); ++k) {
-        const LightChoice choice = sampler.choose(k, xi);
-        const DirectionalLight& light = scene.lights.lights[choice.light];
-        // 0 also behind the object's surface, where no light arrives at all.
-        const float lit = shadows.transmittance(choice.light, p);
-        FUR_DCHECK(lit >= 0.0f && lit <= 1.0f);
+      for (int k = first; k < std::min(samples, first + kLightBatch); ++k) {
+        const LightChoice& choice = batch.choices[choices + k];
+        const float lit = batch.lit[choices + k];
         if (lit <= 0.0f) continue;
+        const DirectionalLight& light = scene.lights.lights[choice.light];
         FUR_DCHECK(is_unit(light.direction));
         arrivals[count] = {light.direction, lit};
         weights[count++] = choice.weight * light.color;
@@ -96,6 +151,16 @@ void shade_strand(const RenderScene& scene, const Settings& settings, const Hair
   }
 }
 
+void shade_batch(const RenderScene& scene, const Settings& settings, const HairModel& model,
+                 const LightSampler& sampler, const FurShadows& shadows, std::size_t first_strand,
+                 std::size_t end_strand, BatchScratch& batch, BulkVector<glm::vec3>& radiance) {
+  choose_lights(scene, settings, sampler, first_strand, end_strand, batch);
+  look_up_shadows(shadows, scene.lights.lights.size(), sampler.samples(), batch);
+  const std::size_t points = scene.strands.segments + 1;
+  for (std::size_t s = first_strand; s < end_strand; ++s)
+    shade_strand(scene, settings, model, sampler.samples(), batch, (s - first_strand) * points, s, radiance);
+}
+
 }  // namespace
 
 BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settings& settings,
@@ -105,12 +170,18 @@ BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settin
   const std::unique_ptr<HairModel> model = make_hair_model(settings.shade, settings.grow.fur_opacity);
   const LightSampler sampler(scene.lights, settings.render.light_samples);
   const std::size_t count = strands.strand_count(), chunk = 65536;
+  const std::size_t lookups_a_strand = std::size_t(strands.segments + 1) * std::max(sampler.samples(), 1);
+  const std::size_t batch = std::max<std::size_t>(1, kBatchLookups / lookups_a_strand);
+  tbb::enumerable_thread_specific<BatchScratch> scratch;
   progress.report(kStage, 0.0);  // the stage starts now, not after its first chunk
   for (std::size_t begin = 0; begin < count; begin += chunk) {
     const std::size_t end = std::min(count, begin + chunk);
-    tbb::parallel_for(begin, end, [&](std::size_t s) {
+    tbb::parallel_for(std::size_t(0), (end - begin + batch - 1) / batch, [&](std::size_t b) {
       // Once cancelled, the rest of the chunk is skipped: report() throws after it.
-      if (!progress.cancelled()) shade_strand(scene, settings, *model, sampler, shadows, s, radiance);
+      if (progress.cancelled()) return;
+      const std::size_t first = begin + b * batch;
+      shade_batch(scene, settings, *model, sampler, shadows, first, std::min(end, first + batch), scratch.local(),
+                  radiance);
     });
     progress.report(kStage, static_cast<double>(end) / count);
   }
