@@ -141,16 +141,15 @@ if get_option('cli') and gimp_dep.found()
 endif
 
 # The GIMP 3 plug-in inside the real gimp-console-3.0 (and gimp-3.0 under
-# Xvfb for the dialog); -Dplugin3_bin names the installed one. (The undo test
-# does not find gimp-3.0's image window with xdotool yet.)
+# Xvfb for the dialog and undo); -Dplugin3_bin names the installed one.
 if get_option('cli') and gimp3_dep.found()
   plugin3_bin = get_option('plugin3_bin')
   if plugin3_bin == ''
     plugin3_bin = fur_plugin3.full_path()
   endif
-  # GIMP 3 also: the GTK 3 dialog, its last values kept by GIMP's config.
+  # GIMP 3 also: the GTK 3 dialog, its last values kept by GIMP's config, undo.
   test('gimp3_plugin', executable('test_gimp3_plugin', gimp_batch_tests, gimp_harness,
-      files('gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp'),
+      files('gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp', 'gimp/test_plugin_undo.cpp'),
       include_directories : include_directories('core'),
       cpp_args : ['-DFUR_GIMP_MAJOR=3',
         '-DFUR_GIMP_TEST_HELPERS="' + meson.current_source_dir() / 'gimp' / 'fur_test3.scm' + '"'],

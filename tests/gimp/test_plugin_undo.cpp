@@ -46,18 +46,22 @@ bool wait_for_text(const std::filesystem::path& log, const std::string& text, Pr
   return false;
 }
 
-// Ctrl+Z into the image window, as a user would press it.
-ProgramRun press_undo(const Environment& display, const std::string& window_title,
-                      const ScratchDir& dir) {
-  const std::string script = "window=$(xdotool search --sync --name " + window_title +
-                             " | head -n 1) && xdotool windowfocus --sync \"$window\" && "
+// Ctrl+Z into the image window, as a user would press it. The window is
+// found by the image's size in its title, which both GIMPs show ("...
+// 1 layer) 128x128 – GIMP"; GIMP 3 names an image loaded by a script
+// "[Untitled]", so the file's name is no help there).
+ProgramRun press_undo(const Environment& display, int size, const ScratchDir& dir) {
+  const std::string title = std::to_string(size) + "x" + std::to_string(size);
+  const std::string script = "window=$(xdotool search --sync --name '" + title +
+                             "' | head -n 1) && xdotool windowfocus --sync \"$window\" && "
                              "xdotool key --clearmodifiers ctrl+z";
   return run_program("sh", {"-c", script}, display, dir.file("xdotool.log"), std::chrono::seconds(30));
 }
 
 TEST(PluginUndo, OneUndoGivesBackTheOriginalImage) {
   ScratchDir dir;
-  const Scene scene = render_diffuse(Shape::sphere, 128, {-1, -0.5f, 0.6f}, 0.1f);
+  constexpr int kSize = 128;
+  const Scene scene = render_diffuse(Shape::sphere, kSize, {-1, -0.5f, 0.6f}, 0.1f);
   const auto photo = dir.file("undo-photo.png");
   write_sample(photo, scene.rgb, SampleFormat::png8);
 
@@ -70,7 +74,7 @@ TEST(PluginUndo, OneUndoGivesBackTheOriginalImage) {
   Process gimp(gimp_version().gui, args, environment, log);
 
   ASSERT_TRUE(wait_for_text(log, "fur-test: ready=1", gimp)) << file_text(log);
-  const ProgramRun undo = press_undo({{"DISPLAY", display.name()}}, "undo-photo", dir);
+  const ProgramRun undo = press_undo({{"DISPLAY", display.name()}}, kSize, dir);
   EXPECT_EQ(undo.exit_code, 0) << undo.output;
   std::ofstream(dir.file("undone")) << "go\n";
   EXPECT_EQ(gimp.wait(kLimit), 0);
