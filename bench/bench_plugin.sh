@@ -7,6 +7,8 @@
 #
 # Usage: bench/bench_plugin.sh PLUGIN [RUNS]   (PLUGIN: the built or installed plug-in binary)
 # Or:    meson test -C build --benchmark plugin
+# The GIMP is the one the plug-in is built for (gimp-console-2.10 or, for a
+# plug-in linked to libgimp 3, gimp-console-3.0).
 set -euo pipefail
 
 plugin=$(realpath "$1")
@@ -23,9 +25,30 @@ export HOME="$profile/home" XDG_CONFIG_HOME="$profile/config" XDG_CACHE_HOME="$p
 export LC_ALL=C.UTF-8 FUR_TIMING=1
 unset DISPLAY
 
+if ldd "$plugin" | grep -q 'libgimp-3\.0'; then
+  gimp_major=3
+else
+  gimp_major=2
+fi
+
+# GIMP 3 takes its batch interpreter by name and the drawables as a vector.
 gimp_batch() {
-  gimp-console-2.10 --gimprc "$profile/gimprc" -i -d -f -b "$1" -b '(gimp-quit 1)' 2>&1
+  if [ "$gimp_major" = 3 ]; then
+    gimp-console-3.0 --gimprc "$profile/gimprc" -i -d -f --batch-interpreter=plug-in-script-fu-eval --quit \
+      -b "$1" -b '(gimp-quit 1)' 2>&1
+  else
+    gimp-console-2.10 --gimprc "$profile/gimprc" -i -d -f -b "$1" -b '(gimp-quit 1)' 2>&1
+  fi
 }
+if [ "$gimp_major" = 3 ]; then
+  new_layer='(gimp-layer-new image "photo" 4000 3000 RGB-IMAGE 100 LAYER-MODE-NORMAL)'
+  drawables='(vector layer)'
+  u8=PRECISION-U8-NON-LINEAR
+else
+  new_layer='(gimp-layer-new image 4000 3000 RGB-IMAGE "photo" 100 LAYER-MODE-NORMAL)'
+  drawables='layer'
+  u8=PRECISION-U8-GAMMA
+fi
 
 # A radial gradient with an ellipse selected on 60% of it; PRECISION converts
 # the 8-bit image first.
@@ -33,7 +56,7 @@ scene() {
   local precision=$1 settings=$2
   cat <<SCHEME
 (let* ((image (car (gimp-image-new 4000 3000 RGB)))
-       (layer (car (gimp-layer-new image 4000 3000 RGB-IMAGE "photo" 100 LAYER-MODE-NORMAL))))
+       (layer (car $new_layer)))
   (gimp-image-insert-layer image layer 0 0)
   (gimp-context-set-foreground '(230 200 160))
   (gimp-context-set-background '(40 30 20))
@@ -41,22 +64,23 @@ scene() {
   (if (not (= (car (gimp-image-get-precision image)) $precision))
       (gimp-image-convert-precision image $precision))
   (gimp-image-select-ellipse image CHANNEL-OP-REPLACE 500 300 3000 2400)
-  (plug-in-fur RUN-NONINTERACTIVE image layer "" "$settings" -1 -1 -1 -1 FALSE)
+  (plug-in-fur RUN-NONINTERACTIVE image $drawables "" "$settings" -1 -1 -1 -1 FALSE)
   (gimp-image-delete image))
 SCHEME
 }
 
 gimp_batch '(gimp-message "first start")' > /dev/null  # GIMP registers its plug-ins once
 
+echo "GIMP $gimp_major"
 printf "%-24s %8s %8s %8s %10s\n" "case" "read" "core" "write" "overhead"
 worst_best=0
-for case in "8-bit sparse|PRECISION-U8-GAMMA|hair_density=100" \
-            "8-bit dense|PRECISION-U8-GAMMA|hair_density=20000" \
+for case in "8-bit sparse|$u8|hair_density=100" \
+            "8-bit dense|$u8|hair_density=20000" \
             "float sparse|PRECISION-FLOAT-LINEAR|hair_density=100"; do
   IFS='|' read -r name precision density <<<"$case"
   best=""
   for ((run = 1; run <= runs; ++run)); do
-    log=$(gimp_batch "$(scene "$precision" "$density; samples=1; light_count=1; shadowmap_resolution=256")")
+    log=$(gimp_batch "$(scene "$precision" "$density; samples=1; light_count=1; shadowmap_resolution=256")") || true
     phase() { sed -n "s/^fur-timing: $1 \([0-9.]*\) s$/\1/p" <<<"$log"; }
     read_s=$(phase read) core_s=$(phase core) write_s=$(phase write)
     if [ -z "$read_s" ] || [ -z "$write_s" ]; then

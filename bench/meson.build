@@ -33,10 +33,14 @@ if get_option('cli')
 endif
 
 # The GIMP plug-in's own overhead on a 12-megapixel image, in gimp-console:
-# `bench/bench_plugin.sh build/plugin/gimp2/fur`.
+# `bench/bench_plugin.sh build/plugin/gimp2/fur` (or plugin/gimp3/fur for GIMP 3).
 if gimp_dep.found()
   benchmark('plugin', find_program('bench_plugin.sh'), args : [fur_plugin.full_path()],
     depends : fur_plugin, timeout : 900)
+endif
+if gimp3_dep.found()
+  benchmark('plugin3', find_program('bench_plugin.sh'), args : [fur_plugin3.full_path()],
+    depends : fur_plugin3, timeout : 900)
 endif
 
 # Fur against Blender's Cycles on the same strands (needs tools/setup --reference):
