@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
@@ -59,10 +62,41 @@ StrandLook strand_look(std::size_t strand, const glm::vec3& base, const Settings
 // Strands are shaded a batch at a time in three passes: every point of the
 // batch chooses its lights, the shadow maps are read light by light, and then
 // the points are shaded. Point by point, each lookup went to another of the
-// lights' maps (up to 256 MiB together) and nearly always missed the cache;
-// read light by light, the batch's neighbouring strands fall in a few cells of
-// each map, which stay in cache. A batch holds about this many lookups.
-constexpr std::size_t kBatchLookups = 16384;
+// lights' maps (up to 256 MiB together) and nearly always missed the cache.
+// Light by light, a batch's lookups fall in the few cells of each map that
+// its strands cover, which stay in cache while they are read. The strands of
+// a batch are neighbours in a square of the image (grown strands run in rows,
+// and a row's strands cover a long strip of every map, of cells read once).
+constexpr std::size_t kBatchLookups = std::size_t(1) << 18;  // lookups a batch, about
+constexpr float kBatchSquare = 64.0f;                        // px: a batch's strands are rooted in one such square
+
+// The strands in the order they are shaded: square by square of the image
+// (row after row of squares), in their own order within a square.
+std::vector<std::uint32_t> strands_by_square(const Strands& strands) {
+  const std::size_t count = strands.strand_count();
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  glm::vec2 lo(kInfinity), hi(-kInfinity);
+  for (std::size_t s = 0; s < count; ++s) {
+    const glm::vec2 root(strands.root(s));
+    if (std::isfinite(root.x) && std::isfinite(root.y)) lo = glm::min(lo, root), hi = glm::max(hi, root);
+  }
+  const auto square = [&](float at, float from) {
+    // Non-finite roots (none are grown) go to the first square.
+    return std::isfinite(at) ? static_cast<std::size_t>((at - from) / kBatchSquare) : std::size_t(0);
+  };
+  const std::size_t across = lo.x <= hi.x ? square(hi.x, lo.x) + 1 : 1;
+  const std::size_t down = lo.y <= hi.y ? square(hi.y, lo.y) + 1 : 1;
+  std::vector<std::uint32_t> starts(across * down + 1, 0), squares(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    const glm::vec2 root(strands.root(s));
+    squares[s] = static_cast<std::uint32_t>(square(root.y, lo.y) * across + square(root.x, lo.x));
+    ++starts[squares[s] + 1];
+  }
+  for (std::size_t q = 1; q < starts.size(); ++q) starts[q] += starts[q - 1];
+  std::vector<std::uint32_t> order(count);
+  for (std::size_t s = 0; s < count; ++s) order[starts[squares[s]]++] = static_cast<std::uint32_t>(s);
+  return order;
+}
 
 // One batch's lights and their lookups, kept per thread from batch to batch.
 struct BatchScratch {
@@ -76,11 +110,11 @@ struct BatchScratch {
 // Pass 1: the points' positions and their stratified light choices, with the
 // point's random offset drawn in the order the strand's points come.
 void choose_lights(const RenderScene& scene, const Settings& settings, const LightSampler& sampler,
-                   std::size_t first_strand, std::size_t end_strand, BatchScratch& batch) {
+                   std::span<const std::uint32_t> batch_strands, BatchScratch& batch) {
   const Strands& strands = scene.strands;
   const int samples = sampler.samples();
   batch.positions.clear(), batch.choices.clear();
-  for (std::size_t strand = first_strand; strand < end_strand; ++strand) {
+  for (const std::size_t strand : batch_strands) {
     Random random(strand, 3, settings.grow.seed);
     for (int j = 0; j <= strands.segments; ++j) {
       batch.positions.emplace_back(strands.path_point(strand, j));
@@ -152,13 +186,13 @@ void shade_strand(const RenderScene& scene, const Settings& settings, const Hair
 }
 
 void shade_batch(const RenderScene& scene, const Settings& settings, const HairModel& model,
-                 const LightSampler& sampler, const FurShadows& shadows, std::size_t first_strand,
-                 std::size_t end_strand, BatchScratch& batch, BulkVector<glm::vec3>& radiance) {
-  choose_lights(scene, settings, sampler, first_strand, end_strand, batch);
+                 const LightSampler& sampler, const FurShadows& shadows, std::span<const std::uint32_t> batch_strands,
+                 BatchScratch& batch, BulkVector<glm::vec3>& radiance) {
+  choose_lights(scene, settings, sampler, batch_strands, batch);
   look_up_shadows(shadows, scene.lights.lights.size(), sampler.samples(), batch);
   const std::size_t points = scene.strands.segments + 1;
-  for (std::size_t s = first_strand; s < end_strand; ++s)
-    shade_strand(scene, settings, model, sampler.samples(), batch, (s - first_strand) * points, s, radiance);
+  for (std::size_t s = 0; s < batch_strands.size(); ++s)
+    shade_strand(scene, settings, model, sampler.samples(), batch, s * points, batch_strands[s], radiance);
 }
 
 }  // namespace
@@ -170,6 +204,7 @@ BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settin
   const std::unique_ptr<HairModel> model = make_hair_model(settings.shade, settings.grow.fur_opacity);
   const LightSampler sampler(scene.lights, settings.render.light_samples);
   const std::size_t count = strands.strand_count(), chunk = 65536;
+  const std::vector<std::uint32_t> order = strands_by_square(strands);
   const std::size_t lookups_a_strand = std::size_t(strands.segments + 1) * std::max(sampler.samples(), 1);
   const std::size_t batch = std::max<std::size_t>(1, kBatchLookups / lookups_a_strand);
   tbb::enumerable_thread_specific<BatchScratch> scratch;
@@ -180,8 +215,8 @@ BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settin
       // Once cancelled, the rest of the chunk is skipped: report() throws after it.
       if (progress.cancelled()) return;
       const std::size_t first = begin + b * batch;
-      shade_batch(scene, settings, *model, sampler, shadows, first, std::min(end, first + batch), scratch.local(),
-                  radiance);
+      const std::span<const std::uint32_t> strands_of_batch(order.data() + first, std::min(end, first + batch) - first);
+      shade_batch(scene, settings, *model, sampler, shadows, strands_of_batch, scratch.local(), radiance);
     });
     progress.report(kStage, static_cast<double>(end) / count);
   }
