@@ -19,7 +19,7 @@ core_tests = {
   'render_kernels' : files('core/test_pixel_fragments.cpp', 'core/test_tile_bins.cpp'),
   'fast_math' : files('core/test_fast_math.cpp'),
   'debug_check' : files('core/test_debug_check.cpp', 'core/test_debug_check_off.cpp'),
-  'render' : files('core/test_render.cpp'),
+  'render' : files('core/test_render.cpp', 'core/test_light_sampler.cpp'),
   'render_quality' : files('core/test_render_quality.cpp'),
   'glass' : files('core/test_glass.cpp'),
   'strand_preview' : files('core/test_strand_preview.cpp'),

@@ -7,6 +7,9 @@
 namespace fur {
 namespace {
 
+// Guide cells a light: about one light a cell, so that a search takes a step or two.
+constexpr std::size_t kGuideCellsPerLight = 2;
+
 float energy(const DirectionalLight& light) {
   return rec709_luminance(light.color.r, light.color.g, light.color.b);
 }
@@ -27,13 +30,22 @@ LightSampler::LightSampler(const LightSet& lights, int samples) {
     return;
   }
   for (float& c : cdf_) c /= total;
+  guide_.resize(kGuideCellsPerLight * n);
+  for (std::size_t c = 0; c < guide_.size(); ++c)
+    guide_[c] = static_cast<std::uint32_t>(
+        std::upper_bound(cdf_.begin(), cdf_.end(), static_cast<float>(c) / guide_.size()) - cdf_.begin());
 }
 
 LightChoice LightSampler::choose(int i, float xi) const {
   if (all_) return {static_cast<std::size_t>(i), 1.0f};
   const float u = (i + xi) / samples_;
-  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  const std::size_t light = std::min<std::size_t>(it - cdf_.begin(), cdf_.size() - 1);
+  // The first light whose cdf_ exceeds u (std::upper_bound's answer), from
+  // the guide: back where rounding put u's cell a step too far, then forward.
+  const std::size_t cell = std::min(static_cast<std::size_t>(std::max(u, 0.0f) * guide_.size()), guide_.size() - 1);
+  std::size_t first = guide_[cell];
+  while (first > 0 && cdf_[first - 1] > u) --first;
+  while (first < cdf_.size() && cdf_[first] <= u) ++first;
+  const std::size_t light = std::min<std::size_t>(first, cdf_.size() - 1);
   const float pdf = cdf_[light] - (light > 0 ? cdf_[light - 1] : 0.0f);
   return {light, pdf > 0.0f ? 1.0f / (pdf * samples_) : 0.0f};
 }

@@ -26,6 +26,10 @@ class LightSampler {
 
  private:
   std::vector<float> cdf_;  // cumulative energy share of the lights
+  // guide_[c]: the first light whose cdf_ exceeds c / guide_.size(), where
+  // the search for a u in that cell starts (a few steps, where a binary
+  // search over all the lights mispredicted its branches at every step).
+  std::vector<std::uint32_t> guide_;
   int samples_ = 0;
   bool all_ = false;
 };
