@@ -30,6 +30,10 @@ LightSampler::LightSampler(const LightSet& lights, int samples) {
     return;
   }
   for (float& c : cdf_) c /= total;
+  for (std::size_t light = 0; light < n; ++light) {
+    const float pdf = cdf_[light] - (light > 0 ? cdf_[light - 1] : 0.0f);
+    weights_.push_back(pdf > 0.0f ? 1.0f / (pdf * samples_) : 0.0f);
+  }
   guide_.resize(kGuideCellsPerLight * n);
   for (std::size_t c = 0; c < guide_.size(); ++c)
     guide_[c] = static_cast<std::uint32_t>(
@@ -46,8 +50,7 @@ LightChoice LightSampler::choose(int i, float xi) const {
   while (first > 0 && cdf_[first - 1] > u) --first;
   while (first < cdf_.size() && cdf_[first] <= u) ++first;
   const std::size_t light = std::min<std::size_t>(first, cdf_.size() - 1);
-  const float pdf = cdf_[light] - (light > 0 ? cdf_[light - 1] : 0.0f);
-  return {light, pdf > 0.0f ? 1.0f / (pdf * samples_) : 0.0f};
+  return {light, weights_[light]};
 }
 
 }  // namespace fur

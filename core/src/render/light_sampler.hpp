@@ -30,6 +30,7 @@ class LightSampler {
   // the search for a u in that cell starts (a few steps, where a binary
   // search over all the lights mispredicted its branches at every step).
   std::vector<std::uint32_t> guide_;
+  std::vector<float> weights_;  // per light: 1 / (pdf * samples), 0 for a dark one
   int samples_ = 0;
   bool all_ = false;
 };
