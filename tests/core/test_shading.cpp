@@ -88,6 +88,22 @@ TEST(KajiyaKay, SpecularWithTheHalfVectorAtSixtyDegrees) {
   expect_near(specular_only(KajiyaKay(1.0f, glm::vec3(1.0f), 8.0f), g, l), glm::vec3(0.31640625f));
 }
 
+// A specular power of 1000 (the default): sin^1000 near the highlight, down
+// to the smallest normal floats, and 0 where it would be smaller still.
+TEST(KajiyaKay, HighSpecularPowerFallsToZeroOnlyBelowTheNormalFloats) {
+  const KajiyaKay model(1.0f, glm::vec3(1.0f), 1000.0f);
+  const auto half_vector_at = [](float cosine) { return glm::vec3(cosine, std::sqrt(1.0f - cosine * cosine), 0.0f); };
+  // t.h = 0.1: 0.99^500 = 0.0065704
+  EXPECT_NEAR(model.specular_term(kX, half_vector_at(0.1f)), 0.0065704f, 2e-6f);
+  // sin^2 = 2^-0.24: 2^-120, tiny but a normal float, so not flushed.
+  const float cosine = std::sqrt(1.0f - std::exp2(-0.24f));
+  const double sine_squared = 1.0 - double(cosine) * cosine;
+  EXPECT_NEAR(model.specular_term(kX, half_vector_at(cosine)) / std::pow(sine_squared, 500.0), 1.0, 1e-3);
+  // sin^2 = 0.8: 0.8^500 = 2.6e-49, below the normal floats: 0.
+  EXPECT_EQ(model.specular_term(kX, half_vector_at(std::sqrt(0.2f))), 0.0f);
+  EXPECT_EQ(model.specular_term(kX, kX), 0.0f);
+}
+
 TEST(KajiyaKay, SpecularTermSquaresTDotH) {
   // The squared form of 4.22 is the same for a strand pointing the other way;
   // the thesis's unsquared print would give (1 - 0.5) against (1 + 0.5).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -24,6 +25,10 @@ float sine_power(const glm::vec3& t, const glm::vec3& x, float power) {
   const float cosine = glm::dot(t, x);
   const float sine_squared = std::max(0.0f, 1.0f - cosine * cosine);
   if (sine_squared <= 0.0f) return 0.0f;
+  // log2 x <= (x - 1) / ln 2: where even that bound puts the exponent below
+  // the flush to 0 (with a step to spare for log2's rounding), the result is 0
+  // without the logarithm. A high specular power is 0 for most lights.
+  if (0.5f * power * (sine_squared - 1.0f) * std::numbers::log2e_v<float> < -127.0f) return 0.0f;
   const float exponent = 0.5f * power * std::log2(sine_squared);
   return exponent < -126.0f ? 0.0f : std::exp2(exponent);
 }
