@@ -69,6 +69,7 @@ StrandLook strand_look(std::size_t strand, const glm::vec3& base, const Settings
 // and a row's strands cover a long strip of every map, of cells read once).
 constexpr std::size_t kBatchLookups = std::size_t(1) << 18;  // lookups a batch, about
 constexpr float kBatchSquare = 64.0f;                        // px: a batch's strands are rooted in one such square
+constexpr float kMaxSquares = 4096.0f;
 
 // The strands in the order they are shaded: square by square of the image
 // (row after row of squares), in their own order within a square.
@@ -80,9 +81,13 @@ std::vector<std::uint32_t> strands_by_square(const Strands& strands) {
     const glm::vec2 root(strands.root(s));
     if (std::isfinite(root.x) && std::isfinite(root.y)) lo = glm::min(lo, root), hi = glm::max(hi, root);
   }
+  // Squares of kBatchSquare, wider where strands placed by hand spread so far
+  // that the squares would outnumber kMaxSquares a side.
+  const float extent = lo.x <= hi.x ? std::max(hi.x - lo.x, hi.y - lo.y) : 0.0f;
+  const float side = std::max(kBatchSquare, extent / kMaxSquares);
   const auto square = [&](float at, float from) {
     // Non-finite roots (none are grown) go to the first square.
-    return std::isfinite(at) ? static_cast<std::size_t>((at - from) / kBatchSquare) : std::size_t(0);
+    return std::isfinite(at) ? static_cast<std::size_t>((at - from) / side) : std::size_t(0);
   };
   const std::size_t across = lo.x <= hi.x ? square(hi.x, lo.x) + 1 : 1;
   const std::size_t down = lo.y <= hi.y ? square(hi.y, lo.y) + 1 : 1;
