@@ -2,6 +2,9 @@
 
 #include "toolkit.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <libgimp/gimp.h>
 #include <libgimp/gimpui.h>
 
@@ -10,6 +13,14 @@ namespace {
 
 // Colour buttons hold GeglColors; the dialogs speak sRGB-encoded doubles.
 const Babl* srgb_format() { return babl_format("R'G'B'A double"); }
+
+// Characters the spin button needs to show any value of its range whole:
+// GIMP 3 sizes it from the digits alone, so "0.0300" showed as "0.030".
+int spin_width_chars(const SliderRange& r) {
+  const double widest = std::max(std::abs(r.spin_min), std::abs(r.spin_max));
+  const int integer_digits = widest >= 10.0 ? static_cast<int>(std::floor(std::log10(widest))) + 1 : 1;
+  return integer_digits + (r.digits > 0 ? r.digits + 1 : 0) + (r.spin_min < 0.0 ? 1 : 0) + 1;
+}
 
 }  // namespace
 
@@ -64,6 +75,8 @@ Slider attach_slider(GtkWidget* form, int row, const char* label, double value, 
   slider.widget = gimp_scale_entry_new(label, value, r.spin_min, r.spin_max, static_cast<guint>(r.digits));
   gimp_scale_entry_set_bounds(GIMP_SCALE_ENTRY(slider.widget), r.lower, r.upper, TRUE);
   gimp_label_spin_set_increments(GIMP_LABEL_SPIN(slider.widget), r.step, r.page);
+  gtk_entry_set_width_chars(GTK_ENTRY(gimp_label_spin_get_spin_button(GIMP_LABEL_SPIN(slider.widget))),
+                            spin_width_chars(r));
   gtk_widget_set_hexpand(slider.widget, TRUE);
   gimp_help_set_help_data(slider.widget, tooltip, nullptr);
   gtk_grid_attach(GTK_GRID(form), slider.widget, 0, row, 3, 1);
