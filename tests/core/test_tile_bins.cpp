@@ -1,5 +1,5 @@
 // TileBins: every visible strand segment in every tile its screen bounds
-// overlap and in no other, nearest first, the same on any thread count.
+// overlap and in no other, in increasing index, the same on any thread count.
 
 #include "render/tile_bins.hpp"
 
@@ -74,8 +74,8 @@ TEST(TileBins, PartialTilesAtTheImageEdge) {
 }
 
 // Every visible segment in exactly the tiles its bounds overlap, each tile
-// nearest first (ties by index).
-TEST(TileBins, EverySegmentInEveryTileItOverlapsNearestFirst) {
+// in increasing index (the order the strands are stored in).
+TEST(TileBins, EverySegmentInEveryTileItOverlapsInIndexOrder) {
   const int width = 300, height = 200;
   const Strands strands = random_strands(2000, width, height, 11);
   const BulkVector<glm::vec3> radiance(strands.points.size(), glm::vec3(1.0f));
@@ -98,11 +98,8 @@ TEST(TileBins, EverySegmentInEveryTileItOverlapsNearestFirst) {
       const auto got = bins.segments(tx, ty);
       EXPECT_EQ(std::set<std::uint32_t>(got.begin(), got.end()), expected) << "tile " << tx << ", " << ty;
       EXPECT_EQ(got.size(), expected.size()) << "a segment twice in tile " << tx << ", " << ty;
-      for (std::size_t i = 1; i < got.size(); ++i) {
-        const float nearer = ribbons.bounds(got[i - 1]).top, farther = ribbons.bounds(got[i]).top;
-        EXPECT_TRUE(nearer > farther || (nearer == farther && got[i - 1] < got[i]))
-            << "tile " << tx << ", " << ty << " at " << i;
-      }
+      for (std::size_t i = 1; i < got.size(); ++i)
+        EXPECT_LT(got[i - 1], got[i]) << "tile " << tx << ", " << ty << " at " << i;
       placed += got.size();
     }
   for (std::size_t s = 0; s < ribbons.segment_count(); ++s) visible += ribbons.visible(s);

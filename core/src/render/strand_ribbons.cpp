@@ -24,12 +24,11 @@ StrandRibbons::StrandRibbons(const Strands& strands, const BulkVector<glm::vec3>
 
 ScreenBounds StrandRibbons::bounds(std::size_t segment) const {
   const glm::vec4* p = &strands_.points[first_control(segment)];
-  ScreenBounds b{p[0].x, p[0].y, p[0].x, p[0].y, p[0].z};
+  ScreenBounds b{p[0].x, p[0].y, p[0].x, p[0].y};
   float radius = p[0].w;
   for (int k = 1; k < 4; ++k) {
     b.x0 = std::min(b.x0, p[k].x), b.x1 = std::max(b.x1, p[k].x);
     b.y0 = std::min(b.y0, p[k].y), b.y1 = std::max(b.y1, p[k].y);
-    b.top = std::max(b.top, p[k].z);
     radius = std::max(radius, p[k].w);
   }
   radius = widened(radius);

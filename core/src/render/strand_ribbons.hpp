@@ -27,7 +27,6 @@ struct RibbonPoint {
 
 struct ScreenBounds {
   float x0, y0, x1, y1;  // inclusive, world units (pixels)
-  float top;             // the greatest height of the segment
 };
 
 class StrandRibbons {

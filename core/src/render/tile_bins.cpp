@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "common/debug_check.hpp"
@@ -79,24 +78,6 @@ TileBins::TileBins(const StrandRibbons& ribbons, int width, int height)
     for (std::size_t s = c * chunk; s < std::min(segments, (c + 1) * chunk); ++s)
       for_each_tile(reach_of(ribbons, s, tiles_x_, tiles_y_), tiles_x_,
                     [&](std::size_t t) { segments_[next[t]++] = static_cast<std::uint32_t>(s); });
-  });
-
-  // Nearest first, equal heights in segment order; sorted as (height, index)
-  // pairs side by side, which is what a tile's few hundred segments sort fastest as.
-  struct Key {
-    float top;
-    std::uint32_t segment;
-  };
-  tbb::enumerable_thread_specific<std::vector<Key>> buffers;
-  tbb::parallel_for(std::size_t(0), tiles, [&](std::size_t t) {
-    std::vector<Key>& keys = buffers.local();
-    keys.clear();
-    for (std::size_t i = offsets_[t]; i < offsets_[t + 1]; ++i)
-      keys.push_back({ribbons.bounds(segments_[i]).top, segments_[i]});
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-      return a.top != b.top ? a.top > b.top : a.segment < b.segment;
-    });
-    for (std::size_t i = 0; i < keys.size(); ++i) segments_[offsets_[t] + i] = keys[i].segment;
   });
 }
 

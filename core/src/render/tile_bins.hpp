@@ -1,8 +1,10 @@
 #pragma once
 // The strand segments sorted into the screen's tiles, so that each tile is
 // rasterised on its own (by any thread, in any order) from the few segments
-// that reach it, nearest first: then most fragments arrive in front-to-back
-// order and the samples close early.
+// that reach it. A tile keeps them in segment order: the camera's compositor
+// sorts each pixel's fragments by depth anyway, and segments in the order
+// they are stored read the strands' points and colours nearly in sequence,
+// where depth order scattered those reads over the whole fur.
 
 #include <cstdint>
 #include <span>
@@ -24,8 +26,7 @@ class TileBins {
 
   int tiles_x() const { return tiles_x_; }
   int tiles_y() const { return tiles_y_; }
-  // Segments reaching tile (tx, ty), by their greatest height, nearest first
-  // (ties by index).
+  // Segments reaching tile (tx, ty), in increasing index.
   std::span<const std::uint32_t> segments(int tx, int ty) const {
     FUR_DCHECK(tx >= 0 && tx < tiles_x_ && ty >= 0 && ty < tiles_y_);
     const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
