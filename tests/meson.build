@@ -149,7 +149,8 @@ if get_option('cli') and gimp3_dep.found()
   endif
   # GIMP 3 also: the GTK 3 dialog, its last values kept by GIMP's config, undo.
   test('gimp3_plugin', executable('test_gimp3_plugin', gimp_batch_tests, gimp_harness,
-      files('gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp', 'gimp/test_plugin_undo.cpp'),
+      files('gimp/test_plugin_dialog.cpp', 'gimp/preview_on_screen.cpp', 'gimp/test_plugin_undo.cpp',
+        'gimp/test_plugin_last_values3.cpp'),
       include_directories : include_directories('core'),
       cpp_args : ['-DFUR_GIMP_MAJOR=3',
         '-DFUR_GIMP_TEST_HELPERS="' + meson.current_source_dir() / 'gimp' / 'fur_test3.scm' + '"'],

@@ -55,6 +55,16 @@ MapDrawables map_arguments(GimpProcedureConfig* config, GimpImage* image, GimpRu
           map_of(image, drawable_argument(config, "color-layer"), mode)};
 }
 
+// An interactive run's values are saved in the profile (and on the image)
+// by libgimp's config serializer, which cannot write an item: it warns on
+// stderr for each map and leaves it out. The maps are the image's and are
+// chosen again in the dialog, so the run leaves them out of the saved values itself.
+void leave_maps_out_of_saved_values(GimpProcedureConfig* config, GimpRunMode mode) {
+  if (mode != GIMP_RUN_INTERACTIVE) return;
+  g_object_set(config, "density-channel", nullptr, "length-channel", nullptr, "direction-layer", nullptr,
+               "color-layer", nullptr, nullptr);
+}
+
 bool has_display() {
   const gchar* name = gimp_display_name();
   return name && *name;
@@ -89,6 +99,7 @@ GimpValueArray* run_fur(GimpProcedure* procedure, GimpRunMode mode, GimpImage* i
     check_maps(image, maps);
     Gimp3Host host(image, layer, maps);
     add_fur_to_image(host, fur_request(config));
+    leave_maps_out_of_saved_values(config, mode);
     return success(procedure, host.added_layer(), mode);
   } catch (...) {
     return failure(procedure, failure_message(std::current_exception(), kFurWording));
