@@ -31,6 +31,12 @@ class GimpProfile {
   Environment environment() const;
   const std::filesystem::path& plugin() const { return plugin_; }
   std::filesystem::path gimprc() const { return root() / "gimprc"; }
+  // Where GIMP 3 keeps `procedure`'s last values (libgimp 3.0 names the file
+  // after the config type of a run, "GimpProcedureConfigRun-<procedure>").
+  std::filesystem::path last_values3(const std::string& procedure) const {
+    return root() / "config" / "GIMP" / "3.0" / "plug-in-settings" /
+           ("GimpProcedureConfigRun-" + procedure + ".last");
+  }
 
  private:
   ScratchDir dir_;

@@ -69,13 +69,8 @@ std::string dialog_batch2(const std::filesystem::path& photo, const char* proced
 
 // GIMP 3 keeps a procedure's last values in its config's file, which an
 // interactive run's dialog opens on; the test writes the one the run starts from.
-std::filesystem::path last_values_file(const char* procedure) {
-  return gimp_profile().root() / "config" / "GIMP" / "3.0" / "plug-in-settings" /
-         (std::string("GimpProcedureConfig-") + procedure + ".last");
-}
-
 void store_last_values3(const char* procedure, const std::string& settings) {
-  const auto file = last_values_file(procedure);
+  const auto file = gimp_profile().last_values3(procedure);
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << "# settings\n\n(preset \"\")\n(settings \"" << settings << "\")\n\n# end of settings\n";
 }

@@ -15,11 +15,7 @@ namespace {
 constexpr int kSize = 64;
 const Ellipse kSelection{8, 8, 48, 48};
 
-// Where libgimp 3.0 keeps them: the config type of a run is "GimpProcedureConfigRun-<procedure>".
-std::filesystem::path last_values_file() {
-  return gimp_profile().root() / "config" / "GIMP" / "3.0" / "plug-in-settings" /
-         "GimpProcedureConfigRun-plug-in-fur.last";
-}
+std::filesystem::path last_values_file() { return gimp_profile().last_values3("plug-in-fur"); }
 
 // A white image named `name` with its density channel black on the left
 // half (the same items, and so the same IDs, in every new gimp-console) and
