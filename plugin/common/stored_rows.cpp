@@ -1,6 +1,7 @@
 #include "stored_rows.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <vector>
@@ -81,16 +82,27 @@ void read_stored_rows(const DrawablePixels& drawable, const StoredLayout& layout
   }
 }
 
+// Two strips in turn: while this thread sends one to GIMP (GEGL's buffer is
+// written from one thread), the other threads encode the next, so that the
+// encoding hides behind the transfer.
 void write_new_drawable(const DrawablePixels& drawable, const StoredLayout& layout,
                         const StoredRowWriter& write) {
   const int width = drawable.placement().width, height = drawable.placement().height;
   const std::size_t row_bytes = layout.bytes_per_pixel() * width;
-  std::vector<std::byte> strip(row_bytes * kTileSize);
-  const NoTileCache no_cache;
-  for (int top = 0; top < height; top += kTileSize) {
+  std::vector<std::byte> strips[2] = {std::vector<std::byte>(row_bytes * kTileSize),
+                                      std::vector<std::byte>(row_bytes * kTileSize)};
+  auto encode = [&](int top, std::vector<std::byte>& strip) {
     const int rows = std::min(kTileSize, height - top);
     tbb::parallel_for(0, rows, [&](int r) { write(top + r, &strip[r * row_bytes]); });
-    send_strip(drawable.buffer(), layout, strip, top, rows, width);
+  };
+  const NoTileCache no_cache;
+  if (height > 0) encode(0, strips[0]);
+  for (int top = 0, k = 0; top < height; top += kTileSize, k ^= 1) {
+    const int rows = std::min(kTileSize, height - top), next = top + kTileSize;
+    tbb::task_group encoding;
+    if (next < height) encoding.run([&, next, k] { encode(next, strips[k ^ 1]); });
+    send_strip(drawable.buffer(), layout, strips[k], top, rows, width);
+    encoding.wait();
   }
   gegl_buffer_flush(drawable.buffer());  // the last tiles to GIMP
 }
