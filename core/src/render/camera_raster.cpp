@@ -11,6 +11,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "common/counting_sort.hpp"
 #include "common/random.hpp"
 #include "fur/error.hpp"
 #include "mesh/depth_mesh.hpp"
@@ -36,6 +37,7 @@ struct TileScratch {
   std::vector<std::uint8_t> placed;  // per pixel
   std::vector<PixelFragment<kWords>> fragments, by_pixel;
   std::vector<std::uint32_t> starts;  // per pixel, then the end: where its fragments start in by_pixel
+  std::vector<std::uint32_t> order;   // fragments' indices, pixel by pixel
   PixelCompositor compositor;
 };
 
@@ -157,8 +159,8 @@ class TileRaster {
   // piece falls in [0, 1) (half open, so consecutive pieces share no sample),
   // that lie within its interpolated radius of the centre line and above the
   // surface (tested branch-free, 64 at a time, so the compiler vectorises
-  // it); its height, opacity and colour are the piece's where the pixel's
-  // centre projects onto it.
+  // it); its height, opacity and colour are the piece's at the mean position
+  // along it of the samples it covers.
   void draw_pixel(const RibbonPoint& a, const RibbonPoint& b, glm::vec2 d, float inverse_length2, int pixel,
                   TileScratch<kWords>& tile) const {
     const float dr = b.radius - a.radius, dz = b.z - a.z;
@@ -214,17 +216,13 @@ class TileRaster {
       }
   }
 
-  // A counting sort of the fragments by pixel, keeping their order within each.
+  // The fragments grouped by pixel, keeping their order within each.
   static void group_by_pixel(TileScratch<kWords>& tile) {
     const std::size_t pixels = static_cast<std::size_t>(kTile) * kTile;
-    tile.starts.assign(pixels + 1, 0);
-    for (const PixelFragment<kWords>& f : tile.fragments) ++tile.starts[f.pixel + 1];
-    for (std::size_t p = 0; p < pixels; ++p) tile.starts[p + 1] += tile.starts[p];
+    counting_order(tile.fragments.size(), pixels, [&](std::size_t i) { return tile.fragments[i].pixel; },
+                   tile.starts, tile.order);
     tile.by_pixel.resize(tile.fragments.size());
-    std::uint32_t* next = tile.starts.data();  // advanced while filling, then moved back below
-    for (const PixelFragment<kWords>& f : tile.fragments) tile.by_pixel[next[f.pixel]++] = f;
-    for (std::size_t p = pixels; p > 0; --p) tile.starts[p] = tile.starts[p - 1];
-    tile.starts[0] = 0;
+    for (std::size_t j = 0; j < tile.order.size(); ++j) tile.by_pixel[j] = tile.fragments[tile.order[j]];
   }
 
   const StrandRibbons& ribbons_;

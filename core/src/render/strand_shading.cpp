@@ -14,6 +14,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "common/counting_sort.hpp"
 #include "common/debug_check.hpp"
 #include "common/random.hpp"
 #include "common/sample.hpp"
@@ -91,15 +92,12 @@ std::vector<std::uint32_t> strands_by_square(const Strands& strands) {
   };
   const std::size_t across = lo.x <= hi.x ? square(hi.x, lo.x) + 1 : 1;
   const std::size_t down = lo.y <= hi.y ? square(hi.y, lo.y) + 1 : 1;
-  std::vector<std::uint32_t> starts(across * down + 1, 0), squares(count);
+  std::vector<std::uint32_t> squares(count), starts, order;
   for (std::size_t s = 0; s < count; ++s) {
     const glm::vec2 root(strands.root(s));
     squares[s] = static_cast<std::uint32_t>(square(root.y, lo.y) * across + square(root.x, lo.x));
-    ++starts[squares[s] + 1];
   }
-  for (std::size_t q = 1; q < starts.size(); ++q) starts[q] += starts[q - 1];
-  std::vector<std::uint32_t> order(count);
-  for (std::size_t s = 0; s < count; ++s) order[starts[squares[s]]++] = static_cast<std::uint32_t>(s);
+  counting_order(count, across * down, [&](std::size_t s) { return squares[s]; }, starts, order);
   return order;
 }
 
@@ -109,7 +107,7 @@ struct BatchScratch {
   std::vector<LightChoice> choices;     // samples() per point
   std::vector<float> lit;               // the transmittance of each choice
   std::vector<std::uint32_t> by_light;  // choices ordered by their light (and by position in choices)
-  std::vector<std::uint32_t> light_begin;
+  std::vector<std::uint32_t> light_begin;  // where each light's choices start in by_light, then the end
 };
 
 // Pass 1: the points' positions and their stratified light choices, with the
@@ -133,15 +131,12 @@ void choose_lights(const RenderScene& scene, const Settings& settings, const Lig
 // counting sort, so that they keep the order of the points within a light).
 void look_up_shadows(const FurShadows& shadows, std::size_t lights, int samples, BatchScratch& batch) {
   const std::size_t count = batch.choices.size();
-  batch.light_begin.assign(lights + 1, 0);
-  for (const LightChoice& c : batch.choices) ++batch.light_begin[c.light + 1];
-  for (std::size_t l = 0; l < lights; ++l) batch.light_begin[l + 1] += batch.light_begin[l];
-  batch.by_light.resize(count);
-  for (std::size_t e = 0; e < count; ++e) batch.by_light[batch.light_begin[batch.choices[e].light]++] = e;
+  counting_order(count, lights, [&](std::size_t e) { return batch.choices[e].light; }, batch.light_begin,
+                 batch.by_light);
   batch.lit.resize(count);
   std::size_t e = 0;
   for (std::size_t l = 0; l < lights; ++l)
-    for (const std::size_t end = batch.light_begin[l]; e < end; ++e) {
+    for (const std::size_t end = batch.light_begin[l + 1]; e < end; ++e) {
       const std::uint32_t choice = batch.by_light[e];
       // 0 also behind the object's surface, where no light arrives at all.
       batch.lit[choice] = shadows.transmittance(l, batch.positions[choice / samples]);
