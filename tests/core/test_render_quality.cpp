@@ -182,6 +182,19 @@ TEST(RenderQuality, DefaultSamplesComeAsCloseToTheReferenceAsBefore) {
   EXPECT_GE(quality, kPsnrBefore);
 }
 
+// Samples are tested and composited four at a time; counts that fill the
+// last four only in part (and more than one mask word's 64) come as close to
+// the reference as their number allows, their unused lanes covering nothing:
+// 6 samples score 43.3 dB, 100 score 60.3 dB.
+TEST(RenderQuality, SampleCountsOutsideTheLanesComeCloseToTheReference) {
+  const Scene& s = dome();
+  const FurLayer& reference = dome_reference();
+  const double six = psnr(render_at(s, 6), reference), hundred = psnr(render_at(s, 100), reference);
+  std::printf("PSNR at 6 and 100 samples a pixel against 256: %.3f dB, %.3f dB\n", six, hundred);
+  EXPECT_GT(six, 41.0);
+  EXPECT_GT(hundred, 57.0);
+}
+
 TEST(RenderQuality, SameBytesWithOneAndTwoThreads) {
   const Scene& s = dome();
   auto run = [&](int threads) {

@@ -4,12 +4,17 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/counting_sort.hpp"
 #include "common/random.hpp"
@@ -25,6 +30,50 @@ constexpr std::string_view kStage = "rendering fur";
 constexpr int kTile = TileBins::kTileSize;
 
 float fraction(float v) { return v - std::floor(v); }
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// A straight ribbon piece from a to a + d as the sample tests see it.
+struct PieceTest {
+  glm::vec2 a, d;
+  float inverse_length2;
+  float radius, dr;  // at a, and its change to the far end
+  float z, dz;
+};
+
+// Which of four samples (x, y, surface height) the piece covers, as a bit
+// each: their projection t onto the piece in [0, 1), their distance from its
+// centre line under its radius there and their height under its own. Adds t
+// of the covered ones to `t_sums`, lane by lane. SSE2 where the CPU has it,
+// the same arithmetic lane by lane elsewhere (the pixel's fragments were 40 %
+// of a dense frame's time, this test most of them).
+unsigned cover_lanes(const PieceTest& p, const float* x, const float* y, const float* floor, float* t_sums) {
+#if defined(__SSE2__)
+  const __m128 qx = _mm_sub_ps(_mm_loadu_ps(x), _mm_set1_ps(p.a.x));
+  const __m128 qy = _mm_sub_ps(_mm_loadu_ps(y), _mm_set1_ps(p.a.y));
+  const __m128 dx = _mm_set1_ps(p.d.x), dy = _mm_set1_ps(p.d.y), il2 = _mm_set1_ps(p.inverse_length2);
+  const __m128 t = _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, dx), _mm_mul_ps(qy, dy)), il2);
+  const __m128 cross = _mm_sub_ps(_mm_mul_ps(qx, dy), _mm_mul_ps(qy, dx));
+  const __m128 radius = _mm_add_ps(_mm_set1_ps(p.radius), _mm_mul_ps(t, _mm_set1_ps(p.dr)));
+  __m128 in = _mm_and_ps(_mm_cmpge_ps(t, _mm_setzero_ps()), _mm_cmplt_ps(t, _mm_set1_ps(1.0f)));
+  in = _mm_and_ps(in, _mm_cmplt_ps(_mm_mul_ps(_mm_mul_ps(cross, cross), il2), _mm_mul_ps(radius, radius)));
+  in = _mm_and_ps(in, _mm_cmpgt_ps(_mm_add_ps(_mm_set1_ps(p.z), _mm_mul_ps(t, _mm_set1_ps(p.dz))), _mm_loadu_ps(floor)));
+  _mm_storeu_ps(t_sums, _mm_add_ps(_mm_loadu_ps(t_sums), _mm_and_ps(in, t)));
+  return static_cast<unsigned>(_mm_movemask_ps(in));
+#else
+  unsigned covered = 0;
+  for (int lane = 0; lane < 4; ++lane) {
+    const float qx = x[lane] - p.a.x, qy = y[lane] - p.a.y;
+    const float t = (qx * p.d.x + qy * p.d.y) * p.inverse_length2;
+    const float cross = qx * p.d.y - qy * p.d.x, radius = p.radius + t * p.dr;
+    const bool in = t >= 0.0f && t < 1.0f && cross * cross * p.inverse_length2 < radius * radius &&
+                    p.z + t * p.dz > floor[lane];
+    t_sums[lane] += in ? t : 0.0f;
+    covered |= static_cast<unsigned>(in) << lane;
+  }
+  return covered;
+#endif
+}
 
 // A pixel's samples are placed when a ribbon piece first comes near it
 // (`placed`), so that pixels no strand reaches cost nothing; the fragments of
@@ -50,7 +99,7 @@ class TileRaster {
  public:
   TileRaster(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed, int tx,
              int ty)
-      : ribbons_(ribbons), field_(field), samples_(samples), seed_(seed), tx_(tx), ty_(ty), x0_(tx * kTile),
+      : ribbons_(ribbons), field_(field), samples_(samples), lanes_(PixelCompositor::padded(samples)), seed_(seed), tx_(tx), ty_(ty), x0_(tx * kTile),
         y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
         y1_(std::min(y0_ + kTile, field.depth.height)) {}
 
@@ -61,7 +110,7 @@ class TileRaster {
     const std::span<const std::uint32_t> segments = bins.segments(tx_, ty_);
     if (segments.empty()) return;
     const std::size_t pixels = static_cast<std::size_t>(kTile) * kTile;
-    tile.x.resize(pixels * samples_), tile.y.resize(pixels * samples_), tile.floor.resize(pixels * samples_);
+    tile.x.resize(pixels * lanes_), tile.y.resize(pixels * lanes_), tile.floor.resize(pixels * lanes_);
     tile.placed.assign(pixels, 0);
     tile.fragments.reserve(kMaxFragments);
     int rows = kTile;
@@ -108,7 +157,9 @@ class TileRaster {
     const unsigned n = static_cast<unsigned>(samples_);
     const unsigned flip_x = static_cast<unsigned>(shift_x * n) & (n - 1), flip_y = static_cast<unsigned>(shift_y * n) & (n - 1);
     const float offset_x = fraction(shift_x * n), offset_y = fraction(shift_y * n);
-    const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * samples_;
+    const std::size_t base = static_cast<std::size_t>(pixel_index(x, y)) * lanes_;
+    // The lanes past the samples lie nowhere: no piece covers a NaN.
+    for (int s = samples_; s < lanes_; ++s) tile.x[base + s] = tile.y[base + s] = tile.floor[base + s] = kNaN;
     for (int s = 0; s < samples_; ++s) {
       float u, v;
       if (net) {
@@ -158,39 +209,27 @@ class TileRaster {
   // The piece's fragment in one pixel: the samples whose projection onto the
   // piece falls in [0, 1) (half open, so consecutive pieces share no sample),
   // that lie within its interpolated radius of the centre line and above the
-  // surface (tested branch-free, 64 at a time, so the compiler vectorises
-  // it); its height, opacity and colour are the piece's at the mean position
-  // along it of the samples it covers.
+  // surface, tested four at a time (cover_lanes); its height, opacity and
+  // colour are the piece's at the mean position along it of the samples it covers.
   void draw_pixel(const RibbonPoint& a, const RibbonPoint& b, glm::vec2 d, float inverse_length2, int pixel,
                   TileScratch<kWords>& tile) const {
-    const float dr = b.radius - a.radius, dz = b.z - a.z;
-    const std::size_t base = static_cast<std::size_t>(pixel) * samples_;
-    const float* sx = &tile.x[base];
-    const float* sy = &tile.y[base];
-    const float* floor = &tile.floor[base];
+    const std::size_t base = static_cast<std::size_t>(pixel) * lanes_;
+    const PieceTest piece{a.xy, d, inverse_length2, a.radius, b.radius - a.radius, a.z, b.z - a.z};
     PixelFragment<kWords> f;
-    float t_sum = 0.0f;
-    int n = 0;
-    for (int first = 0; first < samples_; first += 64) {
-      const int count = std::min(64, samples_ - first);
-      float t[64];
-      std::uint8_t inside[64];
-      for (int s = 0; s < count; ++s) {
-        const float qx = sx[first + s] - a.xy.x, qy = sy[first + s] - a.xy.y;
-        t[s] = (qx * d.x + qy * d.y) * inverse_length2;
-        const float cross = qx * d.y - qy * d.x, radius = a.radius + t[s] * dr;
-        inside[s] = (t[s] >= 0.0f) & (t[s] < 1.0f) & (cross * cross * inverse_length2 < radius * radius) &
-                    (a.z + t[s] * dz > floor[first + s]);
-      }
-      std::uint64_t bits = 0;
-      for (int s = 0; s < count; ++s) bits |= static_cast<std::uint64_t>(inside[s]) << s;
-      f.covers.words[first >> 6] = bits;
-      for (std::uint64_t b = bits; b != 0; b &= b - 1) t_sum += t[std::countr_zero(b)], ++n;
+    constexpr int kLanes = PixelCompositor::kLanes;
+    static_assert(kLanes == 4, "cover_lanes tests four samples");
+    float t_sums[kLanes] = {};
+    for (int first = 0; first < lanes_; first += kLanes) {
+      const unsigned covered =
+          cover_lanes(piece, &tile.x[base + first], &tile.y[base + first], &tile.floor[base + first], t_sums);
+      f.covers.words[first >> 6] |= static_cast<std::uint64_t>(covered) << (first & 63);
     }
+    int n = 0;
+    for (std::uint64_t w : f.covers.words) n += std::popcount(w);
     if (n == 0) return;
     // The look where the covered samples lie on average along the piece.
-    const float t = t_sum / static_cast<float>(n);
-    f.z = a.z + t * dz;
+    const float t = ((t_sums[0] + t_sums[1]) + (t_sums[2] + t_sums[3])) / static_cast<float>(n);
+    f.z = a.z + t * piece.dz;
     f.alpha = a.alpha + t * (b.alpha - a.alpha);
     f.color = a.color + t * (b.color - a.color);
     f.pixel = static_cast<std::uint16_t>(pixel);
@@ -228,6 +267,7 @@ class TileRaster {
   const StrandRibbons& ribbons_;
   const DepthField& field_;
   const int samples_;
+  const int lanes_;  // samples_ rounded up to the compositor's lanes: a pixel's stride in the sample arrays
   const std::uint64_t seed_;
   const int tx_, ty_;
   const int x0_, y0_, x1_, y1_;  // the tile's pixels, x0 <= x < x1, y0 <= y < y1

@@ -10,12 +10,15 @@
 #include <bit>
 #include <cstdint>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "common/debug_check.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fur {
 
@@ -44,11 +47,6 @@ struct SampleMask {
     for (int s = 0; s < samples; ++s) m.set(s);
     return m;
   }
-  template <typename Visit>
-  void for_each(Visit&& visit) const {
-    for (int k = 0; k < kWords; ++k)
-      for (std::uint64_t w = words[k]; w != 0; w &= w - 1) visit(64 * k + std::countr_zero(w));
-  }
 };
 
 template <int kWords>
@@ -73,45 +71,95 @@ class PixelCompositor {
   // A sample this opaque takes no fragment behind the one that made it so.
   static constexpr float kOpaque = 0.999f;
 
+  // Samples are composited four at a time: a pixel's transmittances are
+  // kept in groups of four lanes (SSE2 where the CPU has it, the same
+  // arithmetic lane by lane elsewhere), the lanes past `samples` at 0.
+  static constexpr int kLanes = 4;
+  static int padded(int samples) { return (samples + kLanes - 1) / kLanes * kLanes; }
+
   // Composites `fragments` (in any order; equal heights in the order given)
   // over `samples` samples, nearest first.
   template <int kWords>
   PixelValue composite(std::span<const PixelFragment<kWords>> fragments, int samples) {
     FUR_DCHECK(samples >= 1 && samples <= SampleMask<kWords>::kMaxSamples);
-    order_.clear();
+    // Nearest first; the index breaks ties, so the order is the same however
+    // sorted. One integer key a fragment: sorting them took half of a pixel's time
+    // when they were (height, index) pairs compared field by field.
+    order_.resize(fragments.size());
     for (std::size_t i = 0; i < fragments.size(); ++i)
-      order_.emplace_back(fragments[i].z, static_cast<std::uint32_t>(i));
-    // Nearest first; the index breaks ties, so the order is the same however sorted.
-    std::sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    transmitted_.assign(samples, 1.0f);
+      order_[i] = std::uint64_t(~ascending_bits(fragments[i].z)) << 32 | static_cast<std::uint32_t>(i);
+    std::sort(order_.begin(), order_.end());
+    const int lanes = padded(samples);
+    transmitted_.assign(lanes, 0.0f);
+    std::fill_n(transmitted_.begin(), samples, 1.0f);
     SampleMask<kWords> open = SampleMask<kWords>::first(samples);
     PixelValue v;
     bool shown = false;
-    for (const auto& [z, i] : order_) {
-      const PixelFragment<kWords>& f = fragments[i];
+    for (const std::uint64_t key : order_) {
+      const PixelFragment<kWords>& f = fragments[static_cast<std::uint32_t>(key)];
       const SampleMask<kWords> seen = f.covers & open;
       if (!seen.any()) continue;
-      if (!shown) v.z = z, shown = true;
-      float through = 0.0f;  // light that reaches this fragment, summed over the samples it covers
-      seen.for_each([&](int s) {
-        through += transmitted_[s];
-        transmitted_[s] *= 1.0f - f.alpha;
-        if (transmitted_[s] <= 1.0f - kOpaque) open.clear(s);
-      });
+      if (!shown) v.z = f.z, shown = true;
+      // Light that reaches this fragment, summed over the samples it covers.
+      const float through = pass_through(seen, lanes, f.alpha, open);
       v.color += through * f.color;
       if (!open.any()) break;
     }
     float transmitted = 0.0f;
-    for (float t : transmitted_) transmitted += t;
+    for (int s = 0; s < samples; ++s) transmitted += transmitted_[s];
     v.color /= static_cast<float>(samples);
     v.alpha = 1.0f - transmitted / samples;
     return v;
   }
 
  private:
-  std::vector<std::pair<float, std::uint32_t>> order_;
+  // The samples `seen` of a fragment of opacity `alpha`: returns the light
+  // they pass it (the sum of their transmittances), then dims them by it and
+  // closes in `open` those that became opaque.
+  template <int kWords>
+  float pass_through(const SampleMask<kWords>& seen, int lanes, float alpha, SampleMask<kWords>& open) {
+    float through[kLanes] = {};
+    for (int first = 0; first < lanes; first += kLanes) {
+      const unsigned group = static_cast<unsigned>(seen.words[first >> 6] >> (first & 63)) & 0xFu;
+      if (group == 0) continue;
+      const unsigned opaque = dim_group(&transmitted_[first], group, alpha, through);
+      open.words[first >> 6] &= ~(static_cast<std::uint64_t>(opaque & group) << (first & 63));
+    }
+    return (through[0] + through[1]) + (through[2] + through[3]);
+  }
+
+  // Four samples' transmittances t: the lanes set in `group` add t to
+  // `through` and are multiplied by 1 - alpha. Returns the lanes now opaque.
+  static unsigned dim_group(float* t, unsigned group, float alpha, float* through) {
+#if defined(__SSE2__)
+    const __m128 set = _mm_castsi128_ps(_mm_cmpeq_epi32(
+        _mm_and_si128(_mm_set1_epi32(static_cast<int>(group)), _mm_setr_epi32(1, 2, 4, 8)), _mm_setr_epi32(1, 2, 4, 8)));
+    const __m128 before = _mm_loadu_ps(t);
+    _mm_storeu_ps(through, _mm_add_ps(_mm_loadu_ps(through), _mm_and_ps(set, before)));
+    const __m128 factor = _mm_or_ps(_mm_and_ps(set, _mm_set1_ps(1.0f - alpha)), _mm_andnot_ps(set, _mm_set1_ps(1.0f)));
+    const __m128 after = _mm_mul_ps(before, factor);
+    _mm_storeu_ps(t, after);
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(after, _mm_set1_ps(1.0f - kOpaque))));
+#else
+    unsigned opaque = 0;
+    for (int lane = 0; lane < kLanes; ++lane) {
+      const bool in = (group >> lane) & 1u;
+      through[lane] += in ? t[lane] : 0.0f;
+      t[lane] *= in ? 1.0f - alpha : 1.0f;
+      if (t[lane] <= 1.0f - kOpaque) opaque |= 1u << lane;
+    }
+    return opaque;
+#endif
+  }
+
+  // The bits of a float as an unsigned integer that orders as the floats do
+  // (-0 and +0 alike).
+  static std::uint32_t ascending_bits(float z) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(z + 0.0f);
+    return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+  }
+
+  std::vector<std::uint64_t> order_;  // per fragment: the inverted ascending bits of its height, then its index
   std::vector<float> transmitted_;
 };
 
