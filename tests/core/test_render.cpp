@@ -13,6 +13,8 @@
 #include "fur/quick_render.hpp"
 #include "fur/render.hpp"
 #include "hand_strands.hpp"
+#include "render/fur_shadows.hpp"
+#include "render/strand_shading.hpp"
 
 namespace fur {
 namespace {
@@ -117,6 +119,33 @@ TEST(RenderFur, FurLitFromOneSideIsDarkerOnTheFarSide) {
     for (int x = 16; x < 36; ++x) dark += layer.rgba.at(x, y, 1) * layer.rgba.at(x, y, 3);
   }
   EXPECT_GT(lit, 3.0 * dark);
+}
+
+// Lights of 0.6 and four of 0.05 from one direction at 4 light samples a
+// point: the first takes the three strata of its 3/4 energy share, each
+// weighing 1 / (0.75 * 4); the fourth falls on one of the others, weighing
+// 1 / (0.0625 * 4). The shading keeps a light chosen three times once, with
+// the three weights summed: the points get what one light of 0.8 gives them.
+TEST(StrandShading, ALightChosenByManyStrataCountsWithAllTheirWeights) {
+  const DepthField field = flat_field(32);
+  const Strands strands = strands_from({line({6, 16, 5}, {26, 16, 9}, 8)}, 1.0f, 0.8f);
+  const glm::vec3 from(0.3f, -0.2f, 1.0f);
+  LightSet five{{DirectionalLight{glm::normalize(from), glm::vec3(0.6f)}}};
+  for (int l = 0; l < 4; ++l) five.lights.push_back(DirectionalLight{glm::normalize(from), glm::vec3(0.05f)});
+  const LightSet one{{DirectionalLight{glm::normalize(from), glm::vec3(0.8f)}}};
+  Settings settings;
+  settings.render.light_samples = 4;
+  const auto shade = [&](const LightSet& lights) {
+    const FurShadows shadows(strands, field, lights.lights, settings.light.shadowmap_resolution,
+                             settings.light.deep_shadows);
+    return shade_strand_points({field, strands, lights}, settings, shadows, {});
+  };
+  const BulkVector<glm::vec3> by_five = shade(five), by_one = shade(one);
+  for (int j = 0; j <= strands.segments; ++j) {
+    const std::size_t i = strands.path_index(0, j);
+    ASSERT_GT(by_one[i].g, 0.01f) << "point " << j;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(by_five[i][c], by_one[i][c], 1e-4f * by_one[i][c]) << "point " << j;
+  }
 }
 
 TEST(RenderFur, SameLayerWithOneAndTwoThreads) {

@@ -104,32 +104,49 @@ std::vector<std::uint32_t> strands_by_square(const Strands& strands) {
 // One batch's lights and their lookups, kept per thread from batch to batch.
 struct BatchScratch {
   std::vector<glm::vec3> positions;     // per point of the batch, strand by strand
-  std::vector<LightChoice> choices;     // samples() per point
+  std::vector<LightChoice> choices;     // per point its distinct lights (at most samples())
+  std::vector<std::uint32_t> point_begin;  // where each point's choices start, then the end
+  std::vector<std::uint32_t> choice_point;  // per choice: its point
   std::vector<float> lit;               // the transmittance of each choice
   std::vector<std::uint32_t> by_light;  // choices ordered by their light (and by position in choices)
   std::vector<std::uint32_t> light_begin;  // where each light's choices start in by_light, then the end
 };
 
 // Pass 1: the points' positions and their stratified light choices, with the
-// point's random offset drawn in the order the strand's points come.
+// point's random offset drawn in the order the strand's points come. The
+// choices of a point come in the lights' order, so one light chosen several
+// times (a strong one takes every stratum of its energy share) comes in a
+// row: it is kept once with their weights summed, which shades the same and
+// costs one lookup and one evaluation.
 void choose_lights(const RenderScene& scene, const Settings& settings, const LightSampler& sampler,
                    std::span<const std::uint32_t> batch_strands, BatchScratch& batch) {
   const Strands& strands = scene.strands;
   const int samples = sampler.samples();
-  batch.positions.clear(), batch.choices.clear();
+  batch.positions.clear(), batch.choices.clear(), batch.point_begin.clear(), batch.choice_point.clear();
   for (const std::size_t strand : batch_strands) {
     Random random(strand, 3, settings.grow.seed);
     for (int j = 0; j <= strands.segments; ++j) {
+      const auto point = static_cast<std::uint32_t>(batch.positions.size());
       batch.positions.emplace_back(strands.path_point(strand, j));
+      batch.point_begin.push_back(static_cast<std::uint32_t>(batch.choices.size()));
       const float xi = random.uniform();
-      for (int k = 0; k < samples; ++k) batch.choices.push_back(sampler.choose(k, xi));
+      for (int k = 0; k < samples; ++k) {
+        const LightChoice choice = sampler.choose(k, xi);
+        if (k > 0 && batch.choices.back().light == choice.light) {
+          batch.choices.back().weight += choice.weight;
+        } else {
+          batch.choices.push_back(choice);
+          batch.choice_point.push_back(point);
+        }
+      }
     }
   }
+  batch.point_begin.push_back(static_cast<std::uint32_t>(batch.choices.size()));
 }
 
 // Pass 2: every choice's transmittance, the lookups grouped by light (a
 // counting sort, so that they keep the order of the points within a light).
-void look_up_shadows(const FurShadows& shadows, std::size_t lights, int samples, BatchScratch& batch) {
+void look_up_shadows(const FurShadows& shadows, std::size_t lights, BatchScratch& batch) {
   const std::size_t count = batch.choices.size();
   counting_order(count, lights, [&](std::size_t e) { return batch.choices[e].light; }, batch.light_begin,
                  batch.by_light);
@@ -139,14 +156,14 @@ void look_up_shadows(const FurShadows& shadows, std::size_t lights, int samples,
     for (const std::size_t end = batch.light_begin[l + 1]; e < end; ++e) {
       const std::uint32_t choice = batch.by_light[e];
       // 0 also behind the object's surface, where no light arrives at all.
-      batch.lit[choice] = shadows.transmittance(l, batch.positions[choice / samples]);
+      batch.lit[choice] = shadows.transmittance(l, batch.positions[batch.choice_point[choice]]);
       FUR_DCHECK(batch.lit[choice] >= 0.0f && batch.lit[choice] <= 1.0f);
     }
 }
 
 // Pass 3: one strand's points, from their chosen lights and transmittances;
 // `point` is the strand's first point in the batch.
-void shade_strand(const RenderScene& scene, const Settings& settings, const HairModel& model, int samples,
+void shade_strand(const RenderScene& scene, const Settings& settings, const HairModel& model,
                   const BatchScratch& batch, std::size_t point, std::size_t strand,
                   BulkVector<glm::vec3>& radiance) {
   const Strands& strands = scene.strands;
@@ -166,12 +183,12 @@ void shade_strand(const RenderScene& scene, const Settings& settings, const Hair
     std::array<LightArrival, kLightBatch> arrivals;
     std::array<glm::vec3, kLightBatch> weights, scales;
     glm::vec3 sum(0.0f);
-    const std::size_t choices = point * samples;
-    for (int first = 0; first < samples; first += kLightBatch) {
+    const std::uint32_t begin = batch.point_begin[point], end = batch.point_begin[point + 1];
+    for (std::uint32_t first = begin; first < end; first += kLightBatch) {
       std::size_t count = 0;
-      for (int k = first; k < std::min(samples, first + kLightBatch); ++k) {
-        const LightChoice& choice = batch.choices[choices + k];
-        const float lit = batch.lit[choices + k];
+      for (std::uint32_t k = first; k < std::min(end, first + kLightBatch); ++k) {
+        const LightChoice& choice = batch.choices[k];
+        const float lit = batch.lit[k];
         if (lit <= 0.0f) continue;
         const DirectionalLight& light = scene.lights.lights[choice.light];
         FUR_DCHECK(is_unit(light.direction));
@@ -189,10 +206,10 @@ void shade_batch(const RenderScene& scene, const Settings& settings, const HairM
                  const LightSampler& sampler, const FurShadows& shadows, std::span<const std::uint32_t> batch_strands,
                  BatchScratch& batch, BulkVector<glm::vec3>& radiance) {
   choose_lights(scene, settings, sampler, batch_strands, batch);
-  look_up_shadows(shadows, scene.lights.lights.size(), sampler.samples(), batch);
+  look_up_shadows(shadows, scene.lights.lights.size(), batch);
   const std::size_t points = scene.strands.segments + 1;
   for (std::size_t s = 0; s < batch_strands.size(); ++s)
-    shade_strand(scene, settings, model, sampler.samples(), batch, s * points, batch_strands[s], radiance);
+    shade_strand(scene, settings, model, batch, s * points, batch_strands[s], radiance);
 }
 
 }  // namespace
