@@ -66,6 +66,7 @@ core_sources = files(
   'src/render/shadow/map_placement.cpp',
   'src/render/shadow/surface_map.cpp',
   'src/render/shadow/strand_merge.cpp',
+  'src/render/shadow/light_detail.cpp',
   'src/render/shadow/fur_splat.cpp',
   'src/render/shadow/cell_bake.cpp',
   'src/render/light_sampler.cpp',

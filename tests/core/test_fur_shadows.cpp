@@ -353,6 +353,88 @@ TEST(FurShadows, CoarseMapsAgreeWithFineOnesOnAverage) {
   EXPECT_NEAR(fine_sum / samples, coarse_sum / samples, 0.08);
 }
 
+// ---- Level of detail by light energy ------------------------------------------
+
+DirectionalLight coloured_light(const glm::vec3& direction, float brightness) {
+  return {glm::normalize(direction), glm::vec3(brightness)};
+}
+
+// A key light carrying 5/6 of the energy and four lights of 1/24 each (under
+// the twentieth that keeps a map at full detail), all from the camera, so
+// that every map spans the same extent.
+std::vector<DirectionalLight> key_and_dim_lights() {
+  std::vector<DirectionalLight> lights(4, coloured_light({0, 0, 1}, 0.05f));
+  lights.insert(lights.begin() + 2, coloured_light({0, 0, 1}, 1.0f));
+  return lights;
+}
+
+TEST(FurShadows, DimLightsGetCoarserMapsTheKeyLightTheRequestedOne) {
+  const Strands layer = fur_layer(2000, 10.0f, 0.3f);
+  const DepthField field = flat_field(64);
+  const std::vector<DirectionalLight> lights = key_and_dim_lights();
+  // 32 texels over the scene's ~64 px: 2 px texels, far from the half-pixel floor.
+  const FurShadows shadows(layer, field, lights, 32, true);
+  const FurShadows alone(layer, field, {lights[2]}, 32, true);
+  const FurShadows full(layer, field, lights, 32, true, {}, ShadowDetail::full);
+  EXPECT_GT(alone.texel_size(0), 1.5f);
+  EXPECT_FLOAT_EQ(shadows.texel_size(2), alone.texel_size(0));  // the key light: the requested resolution
+  for (std::size_t l : {0u, 1u, 3u, 4u}) {
+    EXPECT_FLOAT_EQ(shadows.texel_size(l), 2.0f * alone.texel_size(0)) << "light " << l;
+    EXPECT_FLOAT_EQ(full.texel_size(l), alone.texel_size(0)) << "light " << l;
+  }
+  // Four maps of a quarter of the texels: about 2/5 of the memory.
+  EXPECT_LT(shadows.bytes(), full.bytes() / 2);
+  EXPECT_LE(full.bytes(), FurShadows::memory_bound(32, lights.size(), 1));
+}
+
+TEST(FurShadows, EqualLightsOfASmallShareAreAllCoarse) {
+  // 30 lights of a thirtieth each: under the twentieth, none gets full detail.
+  const std::vector<DirectionalLight> lights(30, coloured_light({0, 0, 1}, 1.0f));
+  const FurShadows shadows(fur_layer(200, 10.0f, 0.3f), flat_field(64), lights, 32, true);
+  const FurShadows alone(fur_layer(200, 10.0f, 0.3f), flat_field(64), {lights[0]}, 32, true);
+  for (std::size_t l = 0; l < lights.size(); ++l) EXPECT_FLOAT_EQ(shadows.texel_size(l), 2.0f * alone.texel_size(0));
+}
+
+// A dim light's coarser map must shade as the full-detail map does where the
+// fur's shadow is smooth: a dense, thin layer (16 strands a square pixel, of
+// opacity 0.02) seen by a light from the side. Compared over windows of 4 x 4
+// px (two coarse texels a side): within one, the full-detail map itself
+// varies by a third from texel to texel, the strands' random placement that
+// the coarser map averages out. Over the windows, the full-detail map's
+// means spread by 0.019 (one standard deviation).
+TEST(FurShadows, DimLightsMapMatchesTheFullDetailOneOnASmoothLayer) {
+  const Strands layer = fur_layer(25600, 10.0f, 0.02f);
+  const DepthField field = flat_field(64);
+  const std::vector<DirectionalLight> lights = {coloured_light({0, 0, 1}, 1.0f),
+                                                coloured_light({0.3f, -0.2f, 1.0f}, 0.04f)};
+  const FurShadows lod(layer, field, lights, 64, true), full(layer, field, lights, 64, true, {}, ShadowDetail::full);
+  ASSERT_FLOAT_EQ(lod.texel_size(1), 2.0f * full.texel_size(1));
+  const auto window_mean = [](const FurShadows& shadows, float x0, float y0) {
+    double sum = 0.0;
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 8; ++i) sum += shadows.transmittance(1, {x0 + 0.5f * i + 0.25f, y0 + 0.5f * j + 0.25f, 2.0f});
+    return sum / 64;
+  };
+  double sum_full = 0.0, sum_lod = 0.0, worst = 0.0;
+  int windows = 0;
+  for (float y = 20.0f; y < 44.0f; y += 4.0f)
+    for (float x = 20.0f; x < 44.0f; x += 4.0f, ++windows) {
+      const double a = window_mean(full, x, y), b = window_mean(lod, x, y);
+      sum_full += a, sum_lod += b, worst = std::max(worst, std::abs(a - b));
+    }
+  std::printf("  under a smooth layer, dim light: full detail %.4f, coarse %.4f, worst 4 px window %.4f\n",
+              sum_full / windows, sum_lod / windows, worst);
+  EXPECT_GT(sum_full / windows, 0.2);
+  EXPECT_LT(sum_full / windows, 0.8);
+  // The mean under the whole layer to 0.015: wider texels average the optical
+  // depth first, and the light of a mean depth is below the mean of the
+  // lights (0.0075 darker here). Each window's to 0.05, under three times the
+  // windows' spread: a coarse texel's splats reach 2 px into the neighbouring
+  // windows.
+  EXPECT_NEAR(sum_lod / windows, sum_full / windows, 0.015);
+  EXPECT_LT(worst, 0.05);
+}
+
 TEST(FurShadows, CancelStopsTheBuild) {
   std::atomic<bool> cancel{true};
   const Progress progress([](std::string_view, double) {}, &cancel);

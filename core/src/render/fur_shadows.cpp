@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string_view>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -11,6 +12,7 @@
 #include "fur/error.hpp"
 #include "render/shadow/cell_bake.hpp"
 #include "render/shadow/fur_splat.hpp"
+#include "render/shadow/light_detail.hpp"
 #include "render/shadow/map_placement.hpp"
 #include "render/shadow/scene_summary.hpp"
 #include "render/shadow/strand_merge.hpp"
@@ -73,6 +75,26 @@ std::size_t maps_at_once(int resolution, int threads) {
   return std::min<std::size_t>(by_memory, std::max(1, threads));
 }
 
+// The strands each map is splatted from: every full-resolution map from one
+// set merged at the finest of their texels, every coarser map from a second
+// set merged at the finest of theirs, so that a dim light's map walks about
+// kDimTexelFactor^2 fewer strands.
+struct SplatSets {
+  SplatStrands full, dim;
+};
+
+SplatSets splat_sets(const Strands& strands, const SceneSummary& summary, const std::vector<Placement>& placements,
+                     const std::vector<std::uint8_t>& full_detail) {
+  float finest[2] = {kInfinity, kInfinity};  // of the dim maps, of the full ones
+  for (std::size_t l = 0; l < placements.size(); ++l)
+    finest[full_detail[l]] = std::min(finest[full_detail[l]], placements[l].texel);
+  // A set no map splats stays the strands as they are, costing nothing.
+  const auto merged_at = [&](float texel) {
+    return texel == kInfinity ? SplatStrands{strands, {}, {}} : splat_strands(strands, summary, kMergeCellTexels * texel);
+  };
+  return {merged_at(finest[1]), merged_at(finest[0])};
+}
+
 }  // namespace
 
 std::size_t FurShadows::memory_bound(int resolution, std::size_t lights, int threads) {
@@ -84,32 +106,36 @@ std::size_t FurShadows::memory_bound(int resolution, std::size_t lights, int thr
 }
 
 FurShadows::FurShadows(const Strands& strands, const DepthField& field, const std::vector<DirectionalLight>& lights,
-                       int resolution, bool deep, const Progress& progress) {
+                       int resolution, bool deep, const Progress& progress, ShadowDetail detail) {
   progress.report(kStage, 0.0);
   if (lights.empty()) return;
   if (resolution < 1) throw Error("fur shadows: the shadow map resolution must be positive");
   effective_resolution_ = capped_resolution(resolution, lights.size());
   const SceneSummary summary = summarise_scene(strands, field);
+  const std::vector<std::uint8_t> full_detail = detail == ShadowDetail::full
+                                                    ? std::vector<std::uint8_t>(lights.size(), 1)
+                                                    : full_detail_lights(lights);
+  const int dim_resolution = std::max(1, (effective_resolution_ + kDimTexelFactor - 1) / kDimTexelFactor);
   maps_.resize(lights.size());
   std::vector<Placement> placements(lights.size());
   for (std::size_t l = 0; l < lights.size(); ++l)
-    placements[l] = place_map(maps_[l], light_frame(lights[l].direction), summary, effective_resolution_);
+    placements[l] = place_map(maps_[l], light_frame(lights[l].direction), summary,
+                              full_detail[l] ? effective_resolution_ : dim_resolution);
+  for (const Placement& placement : placements) texels_.push_back(placement.texel);
   // All maps' cells in one allocation.
   std::size_t cell_count = 0;
   for (const LightShadowMap& map : maps_) cell_count += map.cell_count();
   cells_ = BulkArray<LightShadowMap::Cell>(cell_count);
   cell_count = 0;
   for (LightShadowMap& map : maps_) map.cells = cells_.data() + cell_count, cell_count += map.cell_count();
-  float finest = kInfinity;
-  for (const Placement& placement : placements) finest = std::min(finest, placement.texel);
-  const SplatStrands fur = splat_strands(strands, summary, kMergeCellTexels * finest);
+  const SplatSets fur = splat_sets(strands, summary, placements, full_detail);
 
   tbb::enumerable_thread_specific<Workspace> workspaces;
   const std::size_t batch = maps_at_once(effective_resolution_, tbb::this_task_arena::max_concurrency());
   for (std::size_t begin = 0; begin < lights.size(); begin += batch) {
     const std::size_t end = std::min(lights.size(), begin + batch);
     tbb::parallel_for(begin, end, [&](std::size_t l) {
-      build_light_map(maps_[l], placements[l], fur, summary, deep, workspaces.local());
+      build_light_map(maps_[l], placements[l], full_detail[l] ? fur.full : fur.dim, summary, deep, workspaces.local());
     });
     progress.report(kStage, static_cast<double>(end) / lights.size());
   }

@@ -20,6 +20,11 @@
 
 namespace fur {
 
+// How finely each light's map is drawn: by the light's share of the energy
+// (dim lights get coarser maps, render/shadow/light_detail.hpp), or every
+// map at the full resolution (for comparisons).
+enum class ShadowDetail { by_light_energy, full };
+
 class FurShadows {
  public:
   // `resolution`: texels along the longer side of every light's map
@@ -28,6 +33,9 @@ class FurShadows {
   // 2^21 texels (about 1448 a side), and no texel is smaller than half a
   // pixel. Where texels are wider than the strands' spacing, strands rooted
   // within a texel of each other are splatted as their mean strand.
+  // `detail`: by_light_energy gives that resolution to the strongest lights
+  // (those carrying half of the lights' luminance, each at least a twentieth
+  // of it) and maps with texels twice as wide to the others.
   // `deep`: true = semi-transparent fur (soft shadows), false = opaque fur
   // (a strand blocks all the light of the part of a texel it covers).
   // Progress is reported per batch of lights built at once (as many as there
@@ -35,11 +43,13 @@ class FurShadows {
   // Throws fur::Error for a depth and mask of different sizes and for
   // non-finite strand points.
   FurShadows(const Strands& strands, const DepthField& field, const std::vector<DirectionalLight>& lights,
-             int resolution, bool deep, const Progress& progress = {});
+             int resolution, bool deep, const Progress& progress = {},
+             ShadowDetail detail = ShadowDetail::by_light_energy);
 
   // Bytes the maps for `lights` lights at `resolution` hold at most, with the
   // scratch of building them `threads` at a time, under the caps above: what
-  // a job's memory estimate counts before any strand is grown.
+  // a job's memory estimate counts before any strand is grown (every map
+  // counted at the full resolution, which dim lights' maps stay under).
   static std::size_t memory_bound(int resolution, std::size_t lights, int threads);
 
   std::size_t light_count() const { return maps_.size(); }
@@ -56,6 +66,8 @@ class FurShadows {
   // The resolution the maps were built at after the caps, and the memory they
   // hold, for reports and tests.
   int effective_resolution() const { return effective_resolution_; }
+  // The width (px) of a texel of light `light`'s map.
+  float texel_size(std::size_t light) const { return texels_[light]; }
   std::size_t bytes() const { return cells_.size() * sizeof(LightShadowMap::Cell); }
 
  private:
@@ -64,6 +76,7 @@ class FurShadows {
   // memory, aligned so that a cell is one cache line: first touching the maps
   // a 4 KiB page at a time cost a quarter of their build on the reference machine.
   BulkArray<LightShadowMap::Cell> cells_;
+  std::vector<float> texels_;  // per light
   int effective_resolution_ = 0;
 };
 
