@@ -14,6 +14,10 @@
 
 namespace fur::shadow {
 
+// Twice as wide: the standard benchmark scene (a key light and 64 image
+// lights) then renders its fur 48 dB from the one with every map at full
+// detail. Three times as wide halved the maps' cost again but came to 45 dB,
+// the coarse maps darkening whole stretches of fur, not only single strands.
 inline constexpr int kDimTexelFactor = 2;
 
 // Full detail goes to the strongest lights, strongest first, until they carry
