@@ -40,14 +40,46 @@ RootDensity root_density(const DepthField& field, const FurMaps& maps, const Gro
           scale.per_square_pixel(s.hair_density), s.z_coef, static_cast<std::uint32_t>(s.seed)};
 }
 
+// The quads [begin, end) of one quad row that touch a pixel of the mask: a
+// quad whose four pixels are all outside has d_m = 0 (eq. 4.13) and no strand.
+// Skipping the rest of the row changes nothing but the time: on a photo whose
+// object covers a third of the frame most quads are outside.
+struct QuadSpan {
+  int begin = 0, end = 0;
+};
+
+std::vector<QuadSpan> quad_spans(const Image& mask) {
+  const int quads_x = mask.width - 1, quads_y = mask.height - 1;
+  // Per pixel row, the first and one past the last pixel inside.
+  std::vector<QuadSpan> pixel_rows(std::max(mask.height, 0));
+  tbb::parallel_for(0, mask.height, [&](int y) {
+    int first = 0, last = mask.width;
+    while (first < mask.width && mask.at(first, y) == 0.0f) ++first;
+    while (last > first && mask.at(last - 1, y) == 0.0f) --last;
+    pixel_rows[y] = {first, last};
+  });
+  std::vector<QuadSpan> spans(std::max(quads_y, 0));
+  for (int qy = 0; qy < quads_y; ++qy) {
+    const QuadSpan& a = pixel_rows[qy];
+    const QuadSpan& b = pixel_rows[qy + 1];
+    const bool a_empty = a.begin >= a.end, b_empty = b.begin >= b.end;
+    if (a_empty && b_empty) continue;
+    const int first = std::min(a_empty ? b.begin : a.begin, b_empty ? a.begin : b.begin);
+    const int last = std::max(a_empty ? b.end : a.end, b_empty ? a.end : b.end);
+    // Quad qx holds pixels qx and qx + 1.
+    spans[qy] = {std::max(first - 1, 0), std::min(last, quads_x)};
+  }
+  return spans;
+}
+
 // Strands on each row of pixel quads; every quad is visited the same way when
 // growing, so the counts are exact.
-std::vector<std::uint64_t> strands_per_row(const DepthField& field, const RootDensity& density) {
-  const int quads_x = field.depth.width - 1, quads_y = field.depth.height - 1;
-  std::vector<std::uint64_t> rows(std::max(quads_y, 0), 0);
-  tbb::parallel_for(0, std::max(quads_y, 0), [&](int qy) {
+std::vector<std::uint64_t> strands_per_row(const DepthField& field, const std::vector<QuadSpan>& spans,
+                                           const RootDensity& density) {
+  std::vector<std::uint64_t> rows(spans.size(), 0);
+  tbb::parallel_for(0, static_cast<int>(spans.size()), [&](int qy) {
     std::uint64_t n = 0;
-    for (int qx = 0; qx < quads_x; ++qx)
+    for (int qx = spans[qy].begin; qx < spans[qy].end; ++qx)
       for (int half = 0; half < 2; ++half)
         n += strands_on_triangle(surface_triangle(field.depth, qx, qy, half), qx, qy, half, density);
     rows[qy] = n;
@@ -95,11 +127,11 @@ void store_strand(const ShapeContext& c, const std::vector<glm::vec3>& path, Str
   strands.set_phantoms(strand);
 }
 
-void grow_row(const ShapeContext& c, const RootDensity& density, int qy, std::uint64_t first_strand,
-              Strands& strands) {
+void grow_row(const ShapeContext& c, const RootDensity& density, int qy, QuadSpan span,
+              std::uint64_t first_strand, Strands& strands) {
   std::vector<glm::vec3> path(c.settings.hair_segments + 1);
   std::uint64_t strand = first_strand;
-  for (int qx = 0; qx + 1 < c.field.depth.width; ++qx)
+  for (int qx = span.begin; qx < span.end; ++qx)
     for (int half = 0; half < 2; ++half) {
       const SurfaceTriangle t = surface_triangle(c.field.depth, qx, qy, half);
       const std::uint32_t n = strands_on_triangle(t, qx, qy, half, density);
@@ -114,7 +146,7 @@ void grow_row(const ShapeContext& c, const RootDensity& density, int qy, std::ui
 
 GrowthEstimate estimate_growth(const DepthField& field, const FurMaps& maps, const GrowSettings& s) {
   check_map(maps.density, field.depth, "density", 1);
-  return estimate_from_rows(strands_per_row(field, root_density(field, maps, s)), s);
+  return estimate_from_rows(strands_per_row(field, quad_spans(field.mask), root_density(field, maps, s)), s);
 }
 
 Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSettings& s,
@@ -125,7 +157,8 @@ Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSetting
   progress.report(kStage, 0.0);
 
   const RootDensity density = root_density(field, maps, s);
-  const std::vector<std::uint64_t> rows = strands_per_row(field, density);
+  const std::vector<QuadSpan> spans = quad_spans(field.mask);
+  const std::vector<std::uint64_t> rows = strands_per_row(field, spans, density);
   const GrowthEstimate estimate = estimate_from_rows(rows, s);
   check_fits(field, estimate, s);
 
@@ -148,7 +181,7 @@ Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSetting
   const int row_count = static_cast<int>(rows.size()), chunk = 64;
   for (int begin = 0; begin < row_count; begin += chunk) {
     const int end = std::min(row_count, begin + chunk);
-    tbb::parallel_for(begin, end, [&](int qy) { grow_row(context, density, qy, first[qy], strands); });
+    tbb::parallel_for(begin, end, [&](int qy) { grow_row(context, density, qy, spans[qy], first[qy], strands); });
     progress.report(kStage, static_cast<double>(end) / row_count);
   }
   return strands;
