@@ -35,6 +35,7 @@ core_sources = files(
   'src/depth/shape_prior.cpp',
   'src/depth/distance_transform.cpp',
   'src/depth/normals.cpp',
+  'src/depth/object_box.cpp',
   'src/depth/recover_depth.cpp',
   'src/albedo/weighted_blur.cpp',
   'src/albedo/push_pull.cpp',

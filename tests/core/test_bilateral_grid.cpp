@@ -97,6 +97,31 @@ TEST(BilateralGrid, IgnoresPixelsOfZeroWeight) {
   for (int x = 0; x < 40; ++x) ASSERT_NEAR(out.at(x, 32), 0.5f, 1e-5f);
 }
 
+// recover_depth filters only the mask's bounding box: given where the crop
+// sits, the grid's cells are the frame's and the result is the frame's, bit
+// for bit. The crop's corner (37, 23) is deliberately not on a cell boundary
+// (cells of 2.5 pixels).
+TEST(BilateralGrid, ACropOfEveryWeightedPixelFiltersAsTheFrame) {
+  const Image img = textured_image(160);
+  Image weights(160, 160, 1, 0.0f);
+  for (int y = 30; y < 120; ++y)
+    for (int x = 45; x < 140; ++x) weights.at(x, y) = (x + y) % 7 == 0 ? 0.5f : 1.0f;
+  const Image frame = bilateral_grid_filter(img, weights, 5.0f, 0.2f);
+  const int x0 = 37, y0 = 23, w = 110, h = 105;
+  Image crop_values(w, h, 1), crop_weights(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      crop_values.at(x, y) = img.at(x0 + x, y0 + y);
+      crop_weights.at(x, y) = weights.at(x0 + x, y0 + y);
+    }
+  const Image crop = bilateral_grid_filter(crop_values, crop_weights, 5.0f, 0.2f, x0, y0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ASSERT_EQ(crop.at(x, y), frame.at(x0 + x, y0 + y)) << x << ", " << y;
+  // Without its position the crop's cells fall elsewhere: a different (if close) result.
+  const Image anchored_at_crop = bilateral_grid_filter(crop_values, crop_weights, 5.0f, 0.2f);
+  EXPECT_NE(anchored_at_crop.pixels, crop.pixels);
+}
+
 TEST(BilateralGrid, SameResultWithOneAndTwoThreads) {
   Image img = textured_image(200), weights(200, 200, 1, 1.0f);
   auto run = [&](int threads) {

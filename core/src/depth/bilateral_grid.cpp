@@ -20,23 +20,37 @@ constexpr float kCellsPerSigma = 2.0f;
 // A grid larger than this (16M cells, 128 MiB) gets coarser range cells.
 constexpr std::size_t kMaxCells = std::size_t(1) << 24;
 
+// The cells are laid from the frame's corner, whatever part of the frame the
+// values cover: cell (i, j) of the grid is cell (first_i + i, first_j + j) of
+// the frame's, and a crop holding every pixel of weight above 0 is filtered
+// exactly as the whole frame (the cells beyond it are empty, and adding an
+// empty cell's zeros changes no sum).
 struct GridShape {
   int nx = 0, ny = 0, nr = 0;
+  int origin_x = 0, origin_y = 0;  // where the values' pixel (0, 0) is in the frame
+  int first_i = 0, first_j = 0;    // the frame's cell index of the grid's first cell
   float spatial_cell = 1.0f;   // pixels per cell
   float range_cell = 1.0f;     // value units per cell
   float range_origin = 0.0f;
   std::size_t cells() const { return std::size_t(nx) * ny * nr; }
   std::size_t at(int j, int i, int r) const { return (std::size_t(j) * nx + i) * nr + r; }
+  // Frame grid coordinates of the centre of the values' pixel column x / row y.
+  float grid_x(int x) const { return (x + origin_x + 0.5f) / spatial_cell; }
+  float grid_y(int y) const { return (y + origin_y + 0.5f) / spatial_cell; }
 };
 
-GridShape plan_grid(int width, int height, ValueRange range, float spatial_sigma,
-                    float range_sigma) {
+GridShape plan_grid(int width, int height, int origin_x, int origin_y, ValueRange range,
+                    float spatial_sigma, float range_sigma) {
   GridShape g;
+  g.origin_x = origin_x, g.origin_y = origin_y;
   g.spatial_cell = std::max(spatial_sigma / kCellsPerSigma, 1.0f);
   g.range_cell = range_sigma / kCellsPerSigma;
   g.range_origin = range.min;
-  g.nx = static_cast<int>(width / g.spatial_cell) + 2;
-  g.ny = static_cast<int>(height / g.spatial_cell) + 2;
+  // Every pixel's lower cell and the one after it.
+  g.first_i = static_cast<int>(g.grid_x(0));
+  g.first_j = static_cast<int>(g.grid_y(0));
+  g.nx = static_cast<int>(g.grid_x(width - 1)) - g.first_i + 2;
+  g.ny = static_cast<int>(g.grid_y(height - 1)) - g.first_j + 2;
   auto range_cells = [&] { return static_cast<int>((range.max - range.min) / g.range_cell) + 2; };
   g.nr = range_cells();
   while (g.cells() > kMaxCells) {
@@ -68,11 +82,12 @@ struct Cell {
 // written by one task and the sums do not depend on the thread count.
 std::vector<Cell> splat(const Image& values, const Image& weights, const GridShape& g) {
   std::vector<Cell> grid(g.cells());
-  tbb::parallel_for(0, g.ny, [&](int j) {
-    int y_begin = std::max(0, static_cast<int>(std::floor((j - 1) * g.spatial_cell - 0.5f)));
-    int y_end = std::min(values.height, static_cast<int>(std::ceil((j + 1) * g.spatial_cell)));
+  tbb::parallel_for(0, g.ny, [&](int local_j) {
+    const int j = g.first_j + local_j;  // in the frame, as the rows' coordinates
+    int y_begin = std::max(0, static_cast<int>(std::floor((j - 1) * g.spatial_cell - 0.5f)) - g.origin_y);
+    int y_end = std::min(values.height, static_cast<int>(std::ceil((j + 1) * g.spatial_cell)) - g.origin_y);
     for (int y = y_begin; y < y_end; ++y) {
-      float gy = (y + 0.5f) / g.spatial_cell;
+      float gy = g.grid_y(y);
       int j0 = static_cast<int>(gy);
       float wy = j0 == j ? 1.0f - (gy - j0) : (j0 + 1 == j ? gy - j0 : 0.0f);
       if (wy <= 0.0f) continue;
@@ -80,13 +95,13 @@ std::vector<Cell> splat(const Image& values, const Image& weights, const GridSha
         float w = weights.at(x, y) * wy;
         if (w <= 0.0f) continue;
         float v = values.at(x, y);
-        float gx = (x + 0.5f) / g.spatial_cell, gr = (v - g.range_origin) / g.range_cell;
+        float gx = g.grid_x(x), gr = (v - g.range_origin) / g.range_cell;
         int i0 = static_cast<int>(gx), r0 = std::clamp(static_cast<int>(gr), 0, g.nr - 2);
         float fx = gx - i0, fr = std::clamp(gr - r0, 0.0f, 1.0f);
         for (int di = 0; di < 2; ++di)
           for (int dr = 0; dr < 2; ++dr) {
             float c = w * (di ? fx : 1 - fx) * (dr ? fr : 1 - fr);
-            Cell& cell = grid[g.at(j, i0 + di, r0 + dr)];
+            Cell& cell = grid[g.at(local_j, i0 - g.first_i + di, r0 + dr)];
             cell.value += c * v;
             cell.weight += c;
           }
@@ -122,12 +137,12 @@ void blur_axis(std::vector<Cell>& grid, const GridShape& g, int axis, const std:
 Image slice(const Image& values, const std::vector<Cell>& grid, const GridShape& g) {
   Image out(values.width, values.height, 1);
   for_each_row(values.height, [&](int y) {
-    float gy = (y + 0.5f) / g.spatial_cell;
+    float gy = g.grid_y(y);
     int j0 = static_cast<int>(gy);
     float fy = gy - j0;
     for (int x = 0; x < values.width; ++x) {
       float v = values.at(x, y);
-      float gx = (x + 0.5f) / g.spatial_cell, gr = (v - g.range_origin) / g.range_cell;
+      float gx = g.grid_x(x), gr = (v - g.range_origin) / g.range_cell;
       int i0 = static_cast<int>(gx), r0 = std::clamp(static_cast<int>(gr), 0, g.nr - 2);
       float fx = gx - i0, fr = std::clamp(gr - r0, 0.0f, 1.0f);
       Cell sum;
@@ -135,7 +150,7 @@ Image slice(const Image& values, const std::vector<Cell>& grid, const GridShape&
         for (int di = 0; di < 2; ++di)
           for (int dr = 0; dr < 2; ++dr) {
             float c = (dj ? fy : 1 - fy) * (di ? fx : 1 - fx) * (dr ? fr : 1 - fr);
-            const Cell& cell = grid[g.at(j0 + dj, i0 + di, r0 + dr)];
+            const Cell& cell = grid[g.at(j0 - g.first_j + dj, i0 - g.first_i + di, r0 + dr)];
             sum.value += c * cell.value;
             sum.weight += c * cell.weight;
           }
@@ -148,10 +163,11 @@ Image slice(const Image& values, const std::vector<Cell>& grid, const GridShape&
 }  // namespace
 
 Image bilateral_grid_filter(const Image& values, const Image& weights, float spatial_sigma,
-                            float range_sigma) {
+                            float range_sigma, int origin_x, int origin_y) {
   const ValueRange range = masked_range(values, weights);
   if (!(range.max > range.min) || !(range_sigma > 0.0f)) return values;
-  const GridShape g = plan_grid(values.width, values.height, range, spatial_sigma, range_sigma);
+  const GridShape g =
+      plan_grid(values.width, values.height, origin_x, origin_y, range, spatial_sigma, range_sigma);
   std::vector<Cell> grid = splat(values, weights, g);
   blur_axis(grid, g, 0, blur_kernel(range_sigma / g.range_cell));
   blur_axis(grid, g, 1, blur_kernel(spatial_sigma / g.spatial_cell));

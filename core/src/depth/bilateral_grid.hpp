@@ -11,7 +11,10 @@ namespace fur {
 // downsampled 3D grid: splat (trilinear), blur (separable Gaussian), slice
 // (trilinear). Each pixel is weighted by `weights` (1 channel, same size: the
 // object mask), so pixels of weight 0 (the background) do not bleed in.
+// `values` may be a crop of a frame whose pixel (0, 0) is the frame's
+// (origin_x, origin_y): if the crop holds every pixel of weight above 0, the
+// result is the whole frame's, bit for bit, on the crop.
 Image bilateral_grid_filter(const Image& values, const Image& weights, float spatial_sigma,
-                            float range_sigma);
+                            float range_sigma, int origin_x = 0, int origin_y = 0);
 
 }  // namespace fur

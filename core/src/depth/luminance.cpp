@@ -8,11 +8,14 @@
 
 namespace fur {
 
-Image luminance(const Image& rgb) {
-  Image lum(rgb.width, rgb.height, 1);
-  for_each_row(rgb.height, [&](int y) {
-    for (int x = 0; x < rgb.width; ++x) {
-      const float l = rec709_luminance(rgb.at(x, y, 0), rgb.at(x, y, 1), rgb.at(x, y, 2));
+Image luminance(const Image& rgb) { return luminance(rgb, {0, 0, rgb.width, rgb.height}); }
+
+Image luminance(const Image& rgb, const ObjectBox& box) {
+  Image lum(box.width(), box.height(), 1);
+  for_each_row(box.height(), [&](int y) {
+    for (int x = 0; x < box.width(); ++x) {
+      const int fx = box.x0 + x, fy = box.y0 + y;
+      const float l = rec709_luminance(rgb.at(fx, fy, 0), rgb.at(fx, fy, 1), rgb.at(fx, fy, 2));
       lum.at(x, y) = std::isfinite(l) && l > 0.0f ? l : 0.0f;
     }
   });

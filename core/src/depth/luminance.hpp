@@ -1,5 +1,6 @@
 #pragma once
 
+#include "depth/object_box.hpp"
 #include "fur/image.hpp"
 #include "fur/luminance.hpp"
 
@@ -8,6 +9,8 @@ namespace fur {
 // Rec. 709 luminance of linear RGB. Values that are not finite or negative count
 // as 0, so that no later logarithm or power sees them.
 Image luminance(const Image& linear_rgb);
+// The same for the pixels of `box` only, as an image of the box's size.
+Image luminance(const Image& linear_rgb, const ObjectBox& box);
 
 // Smallest and largest value of a plane where the mask is above 0.
 struct ValueRange {
