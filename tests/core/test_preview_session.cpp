@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <functional>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "fur/error.hpp"
 #include "fur/glass.hpp"
@@ -188,6 +191,44 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) {
       return std::get<0>(info.param).name + (std::get<1>(info.param) == PreviewPass::quick ? "_quick" : "_full");
     });
+
+// The stages a frame reported progress for.
+std::vector<std::string> stages_of(PreviewSession& session, const Settings& settings, PreviewPass pass) {
+  std::vector<std::string> stages;
+  const Progress progress(
+      [&](std::string_view stage, double) {
+        if (stages.empty() || stages.back() != stage) stages.emplace_back(stage);
+      },
+      nullptr);
+  session.render(settings, PreviewView::fur, pass, progress);
+  return stages;
+}
+
+bool has(const std::vector<std::string>& stages, std::string_view stage) {
+  return std::find(stages.begin(), stages.end(), stage) != stages.end();
+}
+
+// The shadow maps read the strands, the depth and the lights: a change of
+// the fur's look renders under the maps of the frame before, a change of the
+// lights or of the maps' own settings builds them again.
+TEST(PreviewSession, KeepsTheShadowMapsWhileTheyStayRight) {
+  for (const PreviewPass pass : {PreviewPass::quick, PreviewPass::full}) {
+    PreviewSession session(preview_inputs());
+    Settings settings = preview_settings();
+    EXPECT_TRUE(has(stages_of(session, settings, pass), "shadowing fur"));
+    settings.shade.strand_variation = 0.3f;
+    settings.shade.fur_diffuse_g = 0.2f;
+    const std::vector<std::string> look = stages_of(session, settings, pass);
+    EXPECT_TRUE(has(look, "shading fur"));
+    EXPECT_FALSE(has(look, "shadowing fur"));
+    settings.light.intensity = 2.0f;  // every light brighter: the maps are those of other lights
+    EXPECT_TRUE(has(stages_of(session, settings, pass), "shadowing fur"));
+    settings.grow.seed = 11;
+    EXPECT_TRUE(has(stages_of(session, settings, pass), "shadowing fur"));
+    settings.light.deep_shadows = false;
+    EXPECT_TRUE(has(stages_of(session, settings, pass), "shadowing fur"));
+  }
+}
 
 TEST(PreviewSession, KeepsEachPassApartAcrossChanges) {
   const Settings before = preview_settings();

@@ -6,6 +6,7 @@
 
 #include "job/fur_pipeline.hpp"
 #include "job/job_memory.hpp"
+#include "render/render_in_shadows.hpp"
 
 namespace fur {
 
@@ -37,6 +38,11 @@ class FreshStages final : public StageSource {
     return *strands_;
   }
 
+  const FurShadows& shadows(const RenderScene& scene, const Settings& settings, const Progress& progress) override {
+    shadows_.emplace(scene_shadows(scene, settings, progress));
+    return *shadows_;
+  }
+
   // The results, for the job's FurResult once the pipeline is done with them.
   DepthField take_field() { return std::move(*field_); }
   Strands take_strands() { return std::move(*strands_); }
@@ -45,6 +51,7 @@ class FreshStages final : public StageSource {
   const FurJob& job_;
   std::optional<DepthField> field_;
   std::optional<Strands> strands_;
+  std::optional<FurShadows> shadows_;
   // Of the lights last built: what the render will shade by (run_fur_stages
   // builds the lights before it grows the strands).
   std::size_t light_count_ = 0;

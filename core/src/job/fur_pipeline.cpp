@@ -7,6 +7,7 @@
 
 #include "common/parallel.hpp"
 #include "fur/reflectance.hpp"
+#include "render/render_in_shadows.hpp"
 
 namespace fur {
 
@@ -31,14 +32,17 @@ RenderScene fur_scene(const DepthField& field, const Strands& strands, const Lig
   return RenderScene{field, strands, lights, colors.map(), colors.from_photo.empty() ? nullptr : &photo};
 }
 
-// render_fur of `scene`, whose lights are `lights` at light_intensity; with
-// `intensity` auto, the layer and `lights` are then brightened or darkened
+// render_fur of `scene` (its shadow maps from `stages`), whose lights are
+// `lights` at light_intensity; with `intensity` auto, the layer and `lights`
+// are then brightened or darkened
 // together to match the photo (matching_intensity), so that the surface
 // under sparse fur is lit alike. Returns the factor in `found` (1 when the
 // intensity is set).
-FurLayer render_matched(const RenderScene& scene, LightSet& lights, const Settings& settings,
+FurLayer render_matched(StageSource& stages, const RenderScene& scene, LightSet& lights, const Settings& settings,
                         const Progress& progress, float& found) {
-  FurLayer layer = render_fur(scene, settings, progress);
+  FurLayer layer = scene.strands.strand_count() == 0
+                       ? render_fur(scene, settings, progress)
+                       : render_in_shadows(scene, stages.shadows(scene, settings, progress), settings, progress);
   found = 1.0f;
   if (settings.light.intensity_is_auto()) {
     // Rendered at intensity 1; rendering is linear in the lights.
@@ -89,7 +93,7 @@ FurRun run_fur_stages(StageSource& stages, const Image& photo, const Image* colo
   progress.check_cancel();
   run.colors = fur_colors(photo, field.mask, run.lights, color_map, settings);
   const RenderScene scene = fur_scene(field, run.strands, run.lights, run.colors, photo);
-  run.layer = render_matched(scene, run.lights, settings, progress, run.intensity);
+  run.layer = render_matched(stages, scene, run.lights, settings, progress, run.intensity);
   return run;
 }
 

@@ -12,6 +12,7 @@
 #include "fur/render.hpp"
 #include "fur/settings.hpp"
 #include "fur/strands.hpp"
+#include "render/fur_shadows.hpp"
 
 namespace fur {
 
@@ -29,6 +30,9 @@ class StageSource {
   virtual LightSet lights(const Settings& settings) = 0;
   // The strands grown for settings.grow on depth()'s field.
   virtual const Strands& strands(const Settings& settings, const Progress& progress) = 0;
+  // The shadow maps of `scene` (depth(), strands() and lights at settings'
+  // intensity) at settings' shadow map resolution and kind.
+  virtual const FurShadows& shadows(const RenderScene& scene, const Settings& settings, const Progress& progress) = 0;
 };
 
 // What one run of the chain made. The field and the strands are the

@@ -1,7 +1,11 @@
 #include "preview/stage_cache.hpp"
 
+#include <algorithm>
+
+#include "common/debug_check.hpp"
 #include "fur/grow.hpp"
 #include "preview/settings_equal.hpp"
+#include "render/render_in_shadows.hpp"
 
 namespace fur {
 namespace {
@@ -51,7 +55,32 @@ const Strands& StageCache::strands(const Settings& settings, PreviewPass pass, c
   if (pass == PreviewPass::full) strands.value.reset();
   strands.value = grow_fur(field, inputs_.maps, settings.grow, progress);
   strands.made_for = settings;
+  entries(pass).strands_grown = ++growths_;
   return *strands.value;
+}
+
+const FurShadows& StageCache::shadows(const RenderScene& scene, const Settings& settings, PreviewPass pass,
+                                      const Progress& progress) {
+  PassEntries& pass_entries = entries(pass);
+  ShadowEntry& shadows = pass_entries.shadows;
+  FUR_DCHECK(pass_entries.strands.value && &scene.strands == &*pass_entries.strands.value);
+  const auto same_light = [](const DirectionalLight& a, const DirectionalLight& b) {
+    return a.direction == b.direction && a.color == b.color;
+  };
+  if (shadows.value && shadows.strands_grown == pass_entries.strands_grown &&
+      std::equal(shadows.lights.begin(), shadows.lights.end(), scene.lights.lights.begin(),
+                 scene.lights.lights.end(), same_light) &&
+      shadows.resolution == settings.light.shadowmap_resolution && shadows.deep == settings.light.deep_shadows)
+    return *shadows.value;
+  // The old maps go before the new are built, so that both need not fit in
+  // memory together; a cancelled build leaves none.
+  shadows.value.reset();
+  shadows.value.emplace(scene_shadows(scene, settings, progress));
+  shadows.strands_grown = pass_entries.strands_grown;
+  shadows.lights = scene.lights.lights;
+  shadows.resolution = settings.light.shadowmap_resolution;
+  shadows.deep = settings.light.deep_shadows;
+  return *shadows.value;
 }
 
 LightSet CachedStages::lights(const Settings& settings) {

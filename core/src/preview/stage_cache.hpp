@@ -3,7 +3,9 @@
 // each with the settings it was computed for, so that a change of one
 // setting recomputes only the stages that read it.
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "fur/depth.hpp"
 #include "fur/lights.hpp"
@@ -34,15 +36,32 @@ class StageCache {
   // The strands grown for settings.grow on the current depth.
   const Strands& strands(const Settings& settings, PreviewPass pass, const Progress& progress);
 
+  // The shadow maps of `scene`, whose strands are this pass's strands():
+  // kept while those strands, the lights and the maps' settings stay, so
+  // that a change of the fur's look or of the camera's samples renders
+  // without building them again.
+  const FurShadows& shadows(const RenderScene& scene, const Settings& settings, PreviewPass pass,
+                            const Progress& progress);
+
  private:
   template <typename Value>
   struct Entry {
     std::optional<Value> value;
     Settings made_for;  // the settings the value was computed from
   };
+  // Shadow maps and what they were built from.
+  struct ShadowEntry {
+    std::optional<FurShadows> value;
+    std::uint64_t strands_grown = 0;  // the strands' growth (PassEntries::strands_grown)
+    std::vector<DirectionalLight> lights;
+    int resolution = 0;
+    bool deep = false;
+  };
   struct PassEntries {
     Entry<LightSet> lights;
     Entry<Strands> strands;
+    std::uint64_t strands_grown = 0;  // which growth of the cache the strands are: a new number each
+    ShadowEntry shadows;
   };
 
   PassEntries& entries(PreviewPass pass) { return pass == PreviewPass::quick ? quick_ : full_; }
@@ -50,6 +69,7 @@ class StageCache {
   const PreviewInputs& inputs_;
   Entry<DepthField> depth_;
   PassEntries quick_, full_;
+  std::uint64_t growths_ = 0;
 };
 
 // The cache at one pass as the pipeline's source of stages.
@@ -64,6 +84,9 @@ class CachedStages final : public StageSource {
   LightSet lights(const Settings& settings) override;
   const Strands& strands(const Settings& settings, const Progress& progress) override {
     return cache_.strands(settings, pass_, progress);
+  }
+  const FurShadows& shadows(const RenderScene& scene, const Settings& settings, const Progress& progress) override {
+    return cache_.shadows(scene, settings, pass_, progress);
   }
 
  private:
