@@ -72,18 +72,37 @@ std::vector<QuadSpan> quad_spans(const Image& mask) {
   return spans;
 }
 
-// Strands on each row of pixel quads; every quad is visited the same way when
-// growing, so the counts are exact.
-std::vector<std::uint64_t> strands_per_row(const DepthField& field, const std::vector<QuadSpan>& spans,
-                                           const RootDensity& density) {
-  std::vector<std::uint64_t> rows(spans.size(), 0);
+// A triangle with strands: quad qx of its row, which half, how many. At the
+// default density a strand falls on one pixel triangle in tens, so growing
+// walks these lists rather than counting every triangle a second time.
+struct RootedTriangle {
+  int qx;
+  int half;
+  std::uint32_t strands;
+};
+
+// Per row of pixel quads, its triangles with strands, left to right.
+using RootedRows = std::vector<std::vector<RootedTriangle>>;
+
+RootedRows rooted_triangles(const DepthField& field, const std::vector<QuadSpan>& spans,
+                            const RootDensity& density) {
+  RootedRows rows(spans.size());
   tbb::parallel_for(0, static_cast<int>(spans.size()), [&](int qy) {
-    std::uint64_t n = 0;
     for (int qx = spans[qy].begin; qx < spans[qy].end; ++qx)
-      for (int half = 0; half < 2; ++half)
-        n += strands_on_triangle(surface_triangle(field.depth, qx, qy, half), qx, qy, half, density);
-    rows[qy] = n;
+      for (int half = 0; half < 2; ++half) {
+        const std::uint32_t n =
+            strands_on_triangle(surface_triangle(field.depth, qx, qy, half), qx, qy, half, density);
+        if (n > 0) rows[qy].push_back({qx, half, n});
+      }
   });
+  return rows;
+}
+
+// Strands on each row of pixel quads.
+std::vector<std::uint64_t> strands_per_row(const RootedRows& rooted) {
+  std::vector<std::uint64_t> rows(rooted.size(), 0);
+  for (std::size_t qy = 0; qy < rooted.size(); ++qy)
+    for (const RootedTriangle& t : rooted[qy]) rows[qy] += t.strands;
   return rows;
 }
 
@@ -127,26 +146,25 @@ void store_strand(const ShapeContext& c, const std::vector<glm::vec3>& path, Str
   strands.set_phantoms(strand);
 }
 
-void grow_row(const ShapeContext& c, const RootDensity& density, int qy, QuadSpan span,
+void grow_row(const ShapeContext& c, std::uint32_t seed, int qy, const std::vector<RootedTriangle>& rooted,
               std::uint64_t first_strand, Strands& strands) {
   std::vector<glm::vec3> path(c.settings.hair_segments + 1);
   std::uint64_t strand = first_strand;
-  for (int qx = span.begin; qx < span.end; ++qx)
-    for (int half = 0; half < 2; ++half) {
-      const SurfaceTriangle t = surface_triangle(c.field.depth, qx, qy, half);
-      const std::uint32_t n = strands_on_triangle(t, qx, qy, half, density);
-      for (std::uint32_t i = 0; i < n; ++i, ++strand) {
-        shape_strand(c, strand, place_root(t, qx, qy, half, i, density.seed), path);
-        store_strand(c, path, strands, strand);
-      }
+  for (const RootedTriangle& r : rooted) {
+    const SurfaceTriangle t = surface_triangle(c.field.depth, r.qx, qy, r.half);
+    for (std::uint32_t i = 0; i < r.strands; ++i, ++strand) {
+      shape_strand(c, strand, place_root(t, r.qx, qy, r.half, i, seed), path);
+      store_strand(c, path, strands, strand);
     }
+  }
 }
 
 }  // namespace
 
 GrowthEstimate estimate_growth(const DepthField& field, const FurMaps& maps, const GrowSettings& s) {
   check_map(maps.density, field.depth, "density", 1);
-  return estimate_from_rows(strands_per_row(field, quad_spans(field.mask), root_density(field, maps, s)), s);
+  const RootedRows rooted = rooted_triangles(field, quad_spans(field.mask), root_density(field, maps, s));
+  return estimate_from_rows(strands_per_row(rooted), s);
 }
 
 Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSettings& s,
@@ -157,8 +175,8 @@ Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSetting
   progress.report(kStage, 0.0);
 
   const RootDensity density = root_density(field, maps, s);
-  const std::vector<QuadSpan> spans = quad_spans(field.mask);
-  const std::vector<std::uint64_t> rows = strands_per_row(field, spans, density);
+  const RootedRows rooted = rooted_triangles(field, quad_spans(field.mask), density);
+  const std::vector<std::uint64_t> rows = strands_per_row(rooted);
   const GrowthEstimate estimate = estimate_from_rows(rows, s);
   check_fits(field, estimate, s);
 
@@ -181,7 +199,7 @@ Strands grow_fur(const DepthField& field, const FurMaps& maps, const GrowSetting
   const int row_count = static_cast<int>(rows.size()), chunk = 64;
   for (int begin = 0; begin < row_count; begin += chunk) {
     const int end = std::min(row_count, begin + chunk);
-    tbb::parallel_for(begin, end, [&](int qy) { grow_row(context, density, qy, spans[qy], first[qy], strands); });
+    tbb::parallel_for(begin, end, [&](int qy) { grow_row(context, density.seed, qy, rooted[qy], first[qy], strands); });
     progress.report(kStage, static_cast<double>(end) / row_count);
   }
   return strands;
