@@ -10,7 +10,7 @@ namespace fur {
 
 Image luminance(const Image& rgb) { return luminance(rgb, {0, 0, rgb.width, rgb.height}); }
 
-Image luminance(const Image& rgb, const ObjectBox& box) {
+Image luminance(const Image& rgb, const PixelRect& box) {
   Image lum(box.width(), box.height(), 1);
   for_each_row(box.height(), [&](int y) {
     for (int x = 0; x < box.width(); ++x) {

@@ -10,7 +10,7 @@ namespace fur {
 // as 0, so that no later logarithm or power sees them.
 Image luminance(const Image& linear_rgb);
 // The same for the pixels of `box` only, as an image of the box's size.
-Image luminance(const Image& linear_rgb, const ObjectBox& box);
+Image luminance(const Image& linear_rgb, const PixelRect& box);
 
 // Smallest and largest value of a plane where the mask is above 0.
 struct ValueRange {

@@ -8,7 +8,7 @@
 
 namespace fur {
 
-ObjectBox object_box(const Image& mask, int margin) {
+PixelRect object_box(const Image& mask, int margin) {
   // Per row, the first pixel inside and one past the last; rows are
   // independent, then combined in order.
   struct Span {
@@ -21,7 +21,7 @@ ObjectBox object_box(const Image& mask, int margin) {
     while (end > begin && !(mask.at(end - 1, y) > 0.0f)) --end;
     rows[y] = {begin, end};
   });
-  ObjectBox box{mask.width, mask.height, 0, 0};
+  PixelRect box{mask.width, mask.height, 0, 0};
   for (int y = 0; y < mask.height; ++y) {
     if (rows[y].begin >= rows[y].end) continue;
     box = {std::min(box.x0, rows[y].begin), std::min(box.y0, y), std::max(box.x1, rows[y].end),
@@ -32,7 +32,7 @@ ObjectBox object_box(const Image& mask, int margin) {
           std::min(box.y1 + margin, mask.height)};
 }
 
-Image crop(const Image& image, const ObjectBox& box) {
+Image crop(const Image& image, const PixelRect& box) {
   Image out(box.width(), box.height(), image.channels);
   const std::size_t row_floats = std::size_t(box.width()) * image.channels;
   for_each_row(box.height(), [&](int y) {

@@ -44,7 +44,7 @@ Image clean_mask(const Image& mask) {
 // pixels of `box` (`mask` is the box's part of the mask). Only the masked
 // pixels' depth is used, so the sigmoid and its inverse are evaluated there
 // alone; the filter reads the others but gives them no weight.
-Image luminance_depth(const Image& rgb, const ObjectBox& box, const Image& mask, const DepthSettings& s,
+Image luminance_depth(const Image& rgb, const PixelRect& box, const Image& mask, const DepthSettings& s,
                       const Scale& scale, const Progress& progress) {
   Image lum = luminance(rgb, box);
   remap_highlights(lum, mask, s);
@@ -99,7 +99,7 @@ DepthField recover_depth(const Image& rgb, const Image& raw_mask, const DepthSet
   const Scale scale = Scale::of_image(rgb.width, rgb.height);
   // One ring of outside pixels around the object: the distance transform
   // then finds every silhouette inside the box, as it would in the frame.
-  const ObjectBox box = object_box(mask, 1);
+  const PixelRect box = object_box(mask, 1);
   const Image box_mask = crop(mask, box);
   Image lum_depth = luminance_depth(rgb, box, box_mask, s, scale, progress);
 

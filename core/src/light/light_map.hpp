@@ -11,18 +11,10 @@
 
 #include <glm/vec3.hpp>
 
+#include "common/pixel_rect.hpp"
 #include "fur/image.hpp"
 
 namespace fur {
-
-// The half-open pixel rectangle [x0, x1) x [y0, y1).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-
-  int width() const { return x1 - x0; }
-  int height() const { return y1 - y0; }
-  bool empty() const { return width() <= 0 || height() <= 0; }
-};
 
 // The pixels [x_begin, x_end) of one row that belong to the map, and the weight
 // each of them carries: the factor that turns its radiance into its share of
