@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -274,6 +275,27 @@ SurfaceSettings plastic(glm::vec3 color, float ka, float kd, float ks) {
   s.underlying_r = color.r, s.underlying_g = color.g, s.underlying_b = color.b;
   s.underlying_ka = ka, s.underlying_kd = kd, s.underlying_ks = ks;
   return s;
+}
+
+// The renderer's call for several lights at a point gives each light what
+// shade_in_fur gives it alone, bit for bit: the point's share is worked out
+// once, not differently. Lights from the front, the side, along the strand,
+// of no direction, dimmed, for a rough strand.
+TEST(KajiyaKay, ShadingSeveralLightsAtOnceEqualsOneByOne) {
+  const KajiyaKay model(2.0f, glm::vec3(0.3f, 0.25f, 0.2f), 40.0f);
+  HairGeometry g{.tangent = glm::normalize(glm::vec3(1.0f, 0.2f, 0.1f)), .to_eye = kZ};
+  g.roughness_scale = 1.7f;
+  const glm::vec3 base(0.6f, 0.4f, 0.2f);
+  const std::vector<LightArrival> lights{{glm::vec3(0, 0, 1), 1.0f},
+                                         {glm::normalize(glm::vec3(0.3f, -0.8f, 0.5f)), 0.5f},
+                                         {g.tangent, 1.0f},
+                                         {glm::vec3(0.0f), 1.0f},
+                                         {glm::normalize(glm::vec3(-1.0f, 0.0f, 0.2f)), 0.0f}};
+  std::vector<glm::vec3> scales(lights.size());
+  model.shade_lights(g, base, lights, scales);
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    EXPECT_EQ(scales[i], model.shade_in_fur(g, lights[i].to_light, base, lights[i].transmittance)) << "light " << i;
+  EXPECT_GT(scales[0].r, 0.1f);
 }
 
 TEST(Plastic, LitFromTheFrontWithTheEyeInTheMirrorDirection) {

@@ -33,6 +33,13 @@ float sine_power(const glm::vec3& t, const glm::vec3& x, float power) {
   return exponent < -126.0f ? 0.0f : std::exp2(exponent);
 }
 
+// A rougher strand (roughness_scale > 1) has a wider highlight: the
+// highlight's width goes as 1 / sqrt(P_s), so its power is P_s / roughness_scale^2.
+float highlight_power(float specular_power, float roughness_scale) {
+  const float roughness = roughness_scale > 0.0f ? roughness_scale : 1.0f;
+  return roughness == 1.0f ? specular_power : specular_power / (roughness * roughness);
+}
+
 }  // namespace
 
 KajiyaKay::KajiyaKay(float diffuse_power, const glm::vec3& specular_color, float specular_power)
@@ -60,26 +67,37 @@ float KajiyaKay::specular_term(const glm::vec3& tangent, const glm::vec3& half_v
 // 4.22 as printed, without a term for which side of the strand the light is on:
 // Kajiya-Kay integrates over the whole cylinder and has none. Shadowing by the
 // strand itself and by the fur in front of it is the renderer's shadow maps' job.
+glm::vec3 KajiyaKay::reflect(const glm::vec3& t, const glm::vec3& l, const std::optional<glm::vec3>& e,
+                             const glm::vec3& diffuse_color, float specular_power) const {
+  glm::vec3 psi = diffuse_color * diffuse_term(t, l);
+  // An eye of zero length leaves h = l. An eye exactly opposite the light leaves
+  // no half vector at all; that is light passing straight through, which this
+  // model does not describe, so there is no highlight.
+  if (const auto h = unit_vector(l + e.value_or(glm::vec3(0.0f))))
+    psi += glm::max(specular_color_, glm::vec3(0.0f)) * sine_power(t, *h, specular_power);
+  return psi;
+}
+
 glm::vec3 KajiyaKay::shade(const HairGeometry& geometry, const glm::vec3& to_light,
                            const glm::vec3& base_color) const {
   // Without a tangent or a light direction there is no reflection to speak of.
   const auto t = unit_vector(geometry.tangent);
   const auto l = unit_vector(to_light);
   if (!t || !l) return glm::vec3(0.0f);
+  return reflect(*t, *l, unit_vector(geometry.to_eye), glm::max(base_color, glm::vec3(0.0f)),
+                 highlight_power(specular_power_, geometry.roughness_scale));
+}
 
-  glm::vec3 psi = glm::max(base_color, glm::vec3(0.0f)) * diffuse_term(*t, *l);
-
-  // An eye of zero length leaves h = l. An eye exactly opposite the light leaves
-  // no half vector at all; that is light passing straight through, which this
-  // model does not describe, so there is no highlight. A rougher strand
-  // (roughness_scale > 1) has a wider highlight: the highlight's width goes as
-  // 1 / sqrt(P_s), so its power is P_s / roughness_scale^2.
+void KajiyaKay::shade_lights(const HairGeometry& geometry, const glm::vec3& base_color,
+                             std::span<const LightArrival> lights, std::span<glm::vec3> scales) const {
+  const auto t = unit_vector(geometry.tangent);
   const auto e = unit_vector(geometry.to_eye);
-  const float roughness = geometry.roughness_scale > 0.0f ? geometry.roughness_scale : 1.0f;
-  if (const auto h = unit_vector(*l + e.value_or(glm::vec3(0.0f))))
-    psi += glm::max(specular_color_, glm::vec3(0.0f)) *
-           (roughness == 1.0f ? specular_term(*t, *h) : sine_power(*t, *h, specular_power_ / (roughness * roughness)));
-  return psi;
+  const glm::vec3 diffuse_color = glm::max(base_color, glm::vec3(0.0f));
+  const float power = highlight_power(specular_power_, geometry.roughness_scale);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const auto l = unit_vector(lights[i].to_light);
+    scales[i] = t && l ? lights[i].transmittance * reflect(*t, *l, e, diffuse_color, power) : glm::vec3(0.0f);
+  }
 }
 
 }  // namespace fur

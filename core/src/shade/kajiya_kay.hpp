@@ -1,6 +1,9 @@
 #pragma once
 // Kajiya and Kay's hair model in Banks's form (thesis section 4.4.1, eq. 4.22).
 
+#include <optional>
+#include <span>
+
 #include <glm/vec3.hpp>
 
 #include "fur/settings.hpp"
@@ -28,11 +31,21 @@ class KajiyaKay : public HairModel {
   glm::vec3 shade(const HairGeometry& geometry, const glm::vec3& to_light,
                   const glm::vec3& base_color) const override;
 
+  // shade_in_fur for each light, the point's own part (its tangent, the eye,
+  // the strand's highlight power and colour) worked out once: the same values.
+  void shade_lights(const HairGeometry& geometry, const glm::vec3& base_color, std::span<const LightArrival> lights,
+                    std::span<glm::vec3> scales) const override;
+
   // The two terms of 4.22 without their colours, for unit vectors.
   float diffuse_term(const glm::vec3& tangent, const glm::vec3& to_light) const;
   float specular_term(const glm::vec3& tangent, const glm::vec3& half_vector) const;
 
  private:
+  // 4.22 for unit t and l, the eye e (if it has a direction) and the
+  // strand's highlight power.
+  glm::vec3 reflect(const glm::vec3& t, const glm::vec3& l, const std::optional<glm::vec3>& e,
+                    const glm::vec3& diffuse_color, float specular_power) const;
+
   float diffuse_power_;      // P_d
   glm::vec3 specular_color_; // K_s
   float specular_power_;     // P_s
