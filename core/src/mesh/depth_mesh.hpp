@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <algorithm>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -75,11 +77,30 @@ DepthMesh build_depth_mesh(const Image& depth, const Image& mask, float min_mask
 // The height of build_depth_mesh(depth, mask, min_mask)'s surface at world
 // (x, y), read straight from the images (the same quads and triangles), or
 // -infinity where the mesh has no triangle: what an orthographic camera
-// looking down -z sees of the surface, without building the mesh.
+// looking down -z sees of the surface, without building the mesh. Inline: the
+// camera's rasteriser asks it for every sample of every pixel the fur reaches.
 float depth_mesh_height(const Image& depth, const Image& mask, float x, float y, float min_mask = 0.0f);
 
 // Area-weighted unit vertex normals (the sum of the adjacent triangles' cross
 // products), one per vertex: smooth shading normals for the renderers.
 std::vector<glm::vec3> depth_mesh_vertex_normals(const DepthMesh& mesh);
+
+inline float depth_mesh_height(const Image& depth, const Image& mask, float x, float y, float min_mask) {
+  // Quad (qx, qy) spans the pixel centres (qx + 0.5 .. qx + 1.5, qy + 0.5 .. qy + 1.5).
+  const float fx = x - 0.5f, fy = y - 0.5f;
+  if (!(fx >= 0.0f && fy >= 0.0f && fx <= depth.width - 1.0f && fy <= depth.height - 1.0f))
+    return -std::numeric_limits<float>::infinity();
+  const int qx = std::min(static_cast<int>(fx), depth.width - 2), qy = std::min(static_cast<int>(fy), depth.height - 2);
+  if (qx < 0 || qy < 0) return -std::numeric_limits<float>::infinity();
+  if (!(mask.at(qx, qy) > min_mask || mask.at(qx + 1, qy) > min_mask || mask.at(qx, qy + 1) > min_mask ||
+        mask.at(qx + 1, qy + 1) > min_mask))
+    return -std::numeric_limits<float>::infinity();
+  const float u = fx - qx, v = fy - qy;
+  const float top_left = depth.at(qx, qy), top_right = depth.at(qx + 1, qy);
+  const float bottom_left = depth.at(qx, qy + 1), bottom_right = depth.at(qx + 1, qy + 1);
+  // The diagonal from top right to bottom left is u + v = 1 (see emit_triangles).
+  if (u + v <= 1.0f) return top_left + u * (top_right - top_left) + v * (bottom_left - top_left);
+  return bottom_right + (1.0f - u) * (bottom_left - bottom_right) + (1.0f - v) * (top_right - bottom_right);
+}
 
 }  // namespace fur

@@ -219,13 +219,16 @@ class TileRaster {
     constexpr int kLanes = PixelCompositor::kLanes;
     static_assert(kLanes == 4, "cover_lanes tests four samples");
     float t_sums[kLanes] = {};
+    // Covered lanes counted four at a time: without POPCNT in the baseline
+    // instruction set std::popcount is a library call.
+    constexpr std::uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+    int n = 0;
     for (int first = 0; first < lanes_; first += kLanes) {
       const unsigned covered =
           cover_lanes(piece, &tile.x[base + first], &tile.y[base + first], &tile.floor[base + first], t_sums);
       f.covers.words[first >> 6] |= static_cast<std::uint64_t>(covered) << (first & 63);
+      n += kCount[covered];
     }
-    int n = 0;
-    for (std::uint64_t w : f.covers.words) n += std::popcount(w);
     if (n == 0) return;
     // The look where the covered samples lie on average along the piece.
     const float t = ((t_sums[0] + t_sums[1]) + (t_sums[2] + t_sums[3])) / static_cast<float>(n);

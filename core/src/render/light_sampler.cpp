@@ -40,17 +40,4 @@ LightSampler::LightSampler(const LightSet& lights, int samples) {
         std::upper_bound(cdf_.begin(), cdf_.end(), static_cast<float>(c) / guide_.size()) - cdf_.begin());
 }
 
-LightChoice LightSampler::choose(int i, float xi) const {
-  if (all_) return {static_cast<std::size_t>(i), 1.0f};
-  const float u = (i + xi) / samples_;
-  // The first light whose cdf_ exceeds u (std::upper_bound's answer), from
-  // the guide: back where rounding put u's cell a step too far, then forward.
-  const std::size_t cell = std::min(static_cast<std::size_t>(std::max(u, 0.0f) * guide_.size()), guide_.size() - 1);
-  std::size_t first = guide_[cell];
-  while (first > 0 && cdf_[first - 1] > u) --first;
-  while (first < cdf_.size() && cdf_[first] <= u) ++first;
-  const std::size_t light = std::min<std::size_t>(first, cdf_.size() - 1);
-  return {light, weights_[light]};
-}
-
 }  // namespace fur
