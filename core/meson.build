@@ -61,6 +61,7 @@ core_sources = files(
   'src/preview/preview_session.cpp',
   'src/preview/preview_worker.cpp',
   'src/preview/quick_render.cpp',
+  'src/preview/quick_resolution.cpp',
   'src/render/composite.cpp',
   'src/render/fur_shadows.cpp',
   'src/render/shadow/scene_summary.cpp',

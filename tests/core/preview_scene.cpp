@@ -10,8 +10,8 @@
 
 namespace fur::test {
 
-PreviewInputs preview_inputs() {
-  Scene scene = render_diffuse(Shape::sphere, kPreviewSize, {-1.0f, -0.5f, 0.6f}, 0.2f);
+PreviewInputs preview_inputs(int size) {
+  Scene scene = render_diffuse(Shape::sphere, size, {-1.0f, -0.5f, 0.6f}, 0.2f);
   PreviewInputs inputs;
   inputs.photo = std::move(scene.rgb);
   inputs.mask = std::move(scene.mask);

@@ -13,8 +13,8 @@ namespace fur::test {
 
 inline constexpr int kPreviewSize = 64;
 
-// A sun-lit sphere of radius 0.4 * kPreviewSize in the middle of a grey ground.
-PreviewInputs preview_inputs();
+// A sun-lit sphere of radius 0.4 * size in the middle of a grey ground.
+PreviewInputs preview_inputs(int size = kPreviewSize);
 
 // Few strands, few samples and lights: quick to render at both passes.
 Settings preview_settings();

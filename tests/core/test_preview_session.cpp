@@ -19,6 +19,8 @@
 #include "fur/relief.hpp"
 #include "fur/render.hpp"
 #include "fur/strand_preview.hpp"
+#include "fur/add_fur.hpp"
+#include "preview/quick_resolution.hpp"
 #include "preview_scene.hpp"
 
 namespace fur {
@@ -35,12 +37,13 @@ PreviewFrame render_fresh(const Settings& settings, PreviewView view, PreviewPas
 }
 
 // The bytes of pixel (x, y) of a frame.
-const std::uint8_t* pixel(const std::vector<std::uint8_t>& rgba, int x, int y) {
-  return &rgba[(std::size_t(y) * kPreviewSize + x) * 4];
+const std::uint8_t* pixel(const std::vector<std::uint8_t>& rgba, int x, int y, int width = kPreviewSize) {
+  return &rgba[(std::size_t(y) * width + x) * 4];
 }
 
-bool same_pixel(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int x, int y) {
-  return std::equal(pixel(a, x, y), pixel(a, x, y) + 4, pixel(b, x, y));
+bool same_pixel(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int x, int y,
+                int width = kPreviewSize) {
+  return std::equal(pixel(a, x, y, width), pixel(a, x, y, width) + 4, pixel(b, x, y, width));
 }
 
 // How far pixel (x, y)'s centre is from the sphere's centre, in radii.
@@ -62,7 +65,9 @@ TEST(PreviewSession, FullFurFrameIsAddFurOverThePhoto) {
   EXPECT_EQ(frame.rgba, test::add_fur_frame(inputs, settings, inputs.photo));
 }
 
+// A preview smaller than kMinHalfQuickSide renders its quick pass at its own size.
 TEST(PreviewSession, QuickFurFrameIsAddFurWithQuickSettings) {
+  static_assert(kPreviewSize < kMinHalfQuickSide);
   const PreviewInputs inputs = preview_inputs();
   const Settings settings = preview_settings();
   const PreviewFrame frame = render_fresh(settings, PreviewView::fur, PreviewPass::quick);
@@ -70,6 +75,52 @@ TEST(PreviewSession, QuickFurFrameIsAddFurWithQuickSettings) {
   const Settings quick = quick_render_settings(settings, kPreviewStrandFraction);
   EXPECT_EQ(frame.rgba, test::add_fur_frame(inputs, quick, inputs.photo));
   EXPECT_NE(frame.rgba, render_fresh(settings, PreviewView::fur, PreviewPass::full).rgba);
+}
+
+// A larger one renders it at half its size, the photo kept at its own: the
+// frame is add_fur's with the quick settings on the halved inputs, its change
+// to the halved photo enlarged onto the photo (with_enlarged_change).
+TEST(PreviewSession, QuickFurFrameOfALargePreviewIsRenderedAtHalfItsSize) {
+  constexpr int kSize = kMinHalfQuickSide, kHalf = kSize / 2;
+  ASSERT_EQ(quick_side(kSize, kSize), kHalf);
+  const PreviewInputs inputs = preview_inputs(kSize);
+  const Settings settings = preview_settings();
+  PreviewSession session(inputs);
+  const PreviewFrame frame = session.render(settings, PreviewView::fur, PreviewPass::quick);
+  ASSERT_EQ(frame.width, kSize);
+
+  const PreviewInputs half = downsample_inputs(inputs, kHalf, kHalf);
+  const FurJob job{.photo = half.photo, .mask = half.mask, .maps = half.maps,
+                   .settings = quick_render_settings(settings, kPreviewStrandFraction)};
+  const FurResult result = add_fur(job);
+  const Image expected =
+      with_enlarged_change(inputs.photo, half.photo, composite_result(job, result, half.photo), result.layer.coverage);
+  EXPECT_EQ(frame.rgba, srgb8(expected));
+  // The corners, beyond any fur, are the photo's own pixels.
+  const std::vector<std::uint8_t> photo = srgb8(inputs.photo);
+  for (const int at : {0, kSize - 1})
+    for (const int y : {0, kSize - 1}) EXPECT_TRUE(same_pixel(frame.rgba, photo, at, y, kSize)) << at << ", " << y;
+}
+
+// full + the enlarged change, less full's own detail where the fur covers:
+// a 4 x 1 picture from 2 x 1 ones, by hand. Small pixel centres 0.5 and 1.5
+// are at large x = 0.5 and 2.5: the large centres read the small ones at
+// (clamped) 0, 0.25, 0.75 and 1.
+TEST(QuickResolution, EnlargesTheChangeAndHidesTheDetailUnderTheFur) {
+  Image full(4, 1, 1), before(2, 1, 1), after(2, 1, 1), cover(2, 1, 1);
+  full.pixels = {0.1f, 0.3f, 0.5f, 0.7f};
+  before.pixels = {0.2f, 0.4f};
+  after.pixels = {0.2f, 0.8f};
+  cover.pixels = {0.0f, 0.5f};
+  const Image out = with_enlarged_change(full, before, after, cover);
+  EXPECT_EQ(out.at(0, 0), 0.1f);  // no change, no cover: exactly full
+  // change 0.1, cover 0.125, before 0.25: 0.3 + 0.1 - 0.05 * 0.125
+  EXPECT_NEAR(out.at(1, 0), 0.39375f, 1e-6f);
+  EXPECT_NEAR(out.at(2, 0), 0.74375f, 1e-6f);  // 0.5 + 0.3 - 0.15 * 0.375
+  EXPECT_NEAR(out.at(3, 0), 0.95f, 1e-6f);     // 0.7 + 0.4 - 0.3 * 0.5
+  cover.pixels = {1.0f, 1.0f};  // opaque fur: the enlarged after alone
+  EXPECT_NEAR(with_enlarged_change(full, before, after, cover).at(2, 0), 0.2f + 0.75f * 0.6f, 1e-6f);
+  EXPECT_THROW(with_enlarged_change(full, before, Image(3, 1, 1), cover), Error);
 }
 
 TEST(PreviewSession, FurCoversTheObjectAndLeavesTheFarBackgroundAlone) {
@@ -100,7 +151,7 @@ TEST(PreviewSession, FurCoversTheObjectAndLeavesTheFarBackgroundAlone) {
     EXPECT_GT(furry, inside / 2) << (pass == PreviewPass::quick ? "quick" : "full");
     change[int(pass)] /= 3.0 * inside;
   }
-  // A tenth of the strands, thicker and more opaque, cover about as much.
+  // A twentieth of the strands, thicker and more opaque, cover about as much.
   EXPECT_GT(change[0], 5.0);
   EXPECT_NEAR(change[0], change[1], 0.3 * change[1]);
 }

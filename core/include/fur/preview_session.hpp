@@ -25,7 +25,8 @@ enum class PreviewView {
 };
 
 // How finely: the quick pass (quick_render_settings with kPreviewStrandFraction
-// of the strands) comes first; the full pass renders the settings as they are.
+// of the strands, the fur view at half the preview's size on previews of 256
+// pixels and more) comes first; the full pass renders the settings as they are.
 enum class PreviewPass { quick, full };
 inline constexpr float kPreviewStrandFraction = 0.1f;
 
@@ -73,7 +74,9 @@ class PreviewSession {
 
   // The frame for `settings` (checked with validate_settings) in `view` at
   // `pass`; the fur view at the full pass equals add_fur's composite on the
-  // same inputs, at the quick pass add_fur's with quick_render_settings. The
+  // same inputs, at the quick pass add_fur's with quick_render_settings on
+  // the inputs downsampled to quick_side (the photo keeps its own detail:
+  // only the change the fur makes is enlarged, with_enlarged_change). The
   // relief and the glass views are the same at both passes. Throws
   // fur::Error for bad input or settings, fur::Cancelled when `progress` is
   // cancelled; either leaves what the session keeps as it was before or
@@ -85,6 +88,10 @@ class PreviewSession {
   struct Cache;
   PreviewInputs inputs_;
   std::unique_ptr<Cache> cache_;
+  // The quick pass's fur view, at quick_side: the inputs downsampled and
+  // their own cache (the inputs themselves when quick_side is the full size).
+  PreviewInputs quick_inputs_;
+  std::unique_ptr<Cache> quick_cache_;
 };
 
 // A PreviewSession in a thread of its own. request() returns at once: the

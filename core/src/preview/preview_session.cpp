@@ -15,6 +15,7 @@
 #include "fur/strand_preview.hpp"
 #include "job/fur_pipeline.hpp"
 #include "preview/encode_frame.hpp"
+#include "preview/quick_resolution.hpp"
 #include "preview/stage_cache.hpp"
 
 namespace fur {
@@ -50,9 +51,11 @@ struct PreviewSession::Cache {
   explicit Cache(const PreviewInputs& inputs)
       : inputs(inputs), photo_with_alpha(with_alpha(inputs)), stages(inputs) {}
 
-  // The linear picture of `view`, before encoding.
-  Image view_image(const Settings& settings, PreviewView view, PreviewPass pass, const Progress& progress);
-  Image fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress);
+  // The linear picture of `view`, before encoding; for the fur view the
+  // fur's coverage in `cover` when it is given.
+  Image view_image(const Settings& settings, PreviewView view, PreviewPass pass, const Progress& progress,
+                   Image* cover = nullptr);
+  Image fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress, Image* cover);
 
   // What fur and glass go over.
   const Image& background() const { return inputs.alpha.empty() ? inputs.photo : photo_with_alpha; }
@@ -63,11 +66,11 @@ struct PreviewSession::Cache {
 };
 
 Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView view, PreviewPass pass,
-                                        const Progress& progress) {
+                                        const Progress& progress, Image* cover) {
   CachedStages source(stages, pass);
   switch (view) {
     case PreviewView::fur:
-      return fur_over_photo(source, settings, progress);
+      return fur_over_photo(source, settings, progress, cover);
     case PreviewView::relief:
       return render_relief(source.depth(settings, progress));
     case PreviewView::strands:
@@ -81,9 +84,11 @@ Image PreviewSession::Cache::view_image(const Settings& settings, PreviewView vi
 }
 
 // add_fur followed by composite_result over the photo, on the cached stages.
-Image PreviewSession::Cache::fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress) {
+Image PreviewSession::Cache::fur_over_photo(StageSource& source, const Settings& settings, const Progress& progress,
+                                            Image* cover) {
   const FurRun run = run_fur_stages(source, inputs.photo, &inputs.color, settings, progress);
   progress.check_cancel();
+  if (cover) *cover = run.layer.coverage;
   return fur_over(run.lit_scene(), run.colors.bright_spots, run.layer, background(), settings);
 }
 
@@ -93,8 +98,21 @@ PreviewFrame photo_frame(const PreviewInputs& inputs) {
   return PreviewFrame{.width = photo.width, .height = photo.height, .rgba = encode_srgb8(photo)};
 }
 
+namespace {
+
+// `inputs` at the quick pass's size, or nothing when that is their own.
+PreviewInputs quick_inputs_of(const PreviewInputs& inputs) {
+  const int shorter = std::min(inputs.photo.width, inputs.photo.height);
+  const int width = quick_side(inputs.photo.width, shorter), height = quick_side(inputs.photo.height, shorter);
+  if (width == inputs.photo.width && height == inputs.photo.height) return {};
+  return downsample_inputs(inputs, width, height);
+}
+
+}  // namespace
+
 PreviewSession::PreviewSession(PreviewInputs inputs)
-    : inputs_(std::move(inputs)), cache_(std::make_unique<Cache>(inputs_)) {}
+    : inputs_(std::move(inputs)), cache_(std::make_unique<Cache>(inputs_)), quick_inputs_(quick_inputs_of(inputs_)),
+      quick_cache_(quick_inputs_.photo.empty() ? nullptr : std::make_unique<Cache>(quick_inputs_)) {}
 
 PreviewSession::~PreviewSession() = default;
 
@@ -104,7 +122,14 @@ PreviewFrame PreviewSession::render(const Settings& settings, PreviewView view, 
   const Settings rendered =
       pass == PreviewPass::quick ? quick_render_settings(settings, kPreviewStrandFraction) : settings;
   progress.check_cancel();
-  const Image linear = cache_->view_image(rendered, view, pass, progress);
+  Image linear;
+  if (pass == PreviewPass::quick && view == PreviewView::fur && quick_cache_) {
+    Image cover;
+    const Image small = quick_cache_->view_image(rendered, view, pass, progress, &cover);
+    linear = with_enlarged_change(cache_->background(), quick_cache_->background(), small, cover);
+  } else {
+    linear = cache_->view_image(rendered, view, pass, progress);
+  }
   progress.check_cancel();
   return PreviewFrame{.width = linear.width, .height = linear.height, .rgba = encode_srgb8(linear),
                       .view = view, .pass = pass};
