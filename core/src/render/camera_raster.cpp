@@ -84,8 +84,8 @@ template <int kWords>
 struct TileScratch {
   std::vector<float> x, y, floor;    // per sample: position, surface height under it
   std::vector<std::uint8_t> placed;  // per pixel
-  std::vector<PixelFragment<kWords>> fragments, by_pixel;
-  std::vector<std::uint32_t> starts;  // per pixel, then the end: where its fragments start in by_pixel
+  std::vector<PixelFragment<kWords>> fragments;
+  std::vector<std::uint32_t> starts;  // per pixel, then the end: where its fragments start in `order`
   std::vector<std::uint32_t> order;   // fragments' indices, pixel by pixel
   PixelCompositor compositor;
 };
@@ -248,8 +248,10 @@ class TileRaster {
         const int pixel = pixel_index(x, y);
         const std::uint32_t begin = tile.starts[pixel], end = tile.starts[pixel + 1];
         if (begin == end) continue;
-        const PixelValue v = tile.compositor.composite(
-            std::span<const PixelFragment<kWords>>(tile.by_pixel.data() + begin, end - begin), samples_);
+        const std::uint32_t* indices = tile.order.data() + begin;
+        const PixelValue v = tile.compositor.template composite<kWords>(
+            end - begin, [&](std::size_t i) -> const PixelFragment<kWords>& { return tile.fragments[indices[i]]; },
+            samples_);
         const glm::vec3 straight = v.alpha > 0.0f ? v.color / v.alpha : glm::vec3(0.0f);
         for (int c = 0; c < 3; ++c) layer.rgba.at(x, y, c) = straight[c];
         layer.rgba.at(x, y, 3) = v.alpha;
@@ -263,8 +265,6 @@ class TileRaster {
     const std::size_t pixels = static_cast<std::size_t>(kTile) * kTile;
     counting_order(tile.fragments.size(), pixels, [&](std::size_t i) { return tile.fragments[i].pixel; },
                    tile.starts, tile.order);
-    tile.by_pixel.resize(tile.fragments.size());
-    for (std::size_t j = 0; j < tile.order.size(); ++j) tile.by_pixel[j] = tile.fragments[tile.order[j]];
   }
 
   const StrandRibbons& ribbons_;
@@ -311,7 +311,11 @@ std::uint64_t raster_thread_bytes(int samples) {
   const std::uint64_t pixels = std::uint64_t(kTile) * kTile;
   const std::uint64_t fragment =
       samples <= SampleMask<1>::kMaxSamples ? sizeof(PixelFragment<1>) : sizeof(PixelFragment<kMaxCameraSamples / 64>);
-  return pixels * (samples * 3 * sizeof(float) + 1 + sizeof(std::uint32_t)) + 2 * kMaxFragments * fragment;
+  // Per pixel its samples' lanes and bookkeeping; the fragments and their
+  // order by pixel, the fragments' array up to twice kMaxFragments when the
+  // band's last segment overflows it.
+  return pixels * (PixelCompositor::padded(samples) * 3 * sizeof(float) + 1 + sizeof(std::uint32_t)) +
+         2 * kMaxFragments * (fragment + sizeof(std::uint32_t));
 }
 
 }  // namespace fur

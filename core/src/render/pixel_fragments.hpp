@@ -81,13 +81,22 @@ class PixelCompositor {
   // over `samples` samples, nearest first.
   template <int kWords>
   PixelValue composite(std::span<const PixelFragment<kWords>> fragments, int samples) {
+    return composite<kWords>(fragments.size(), [&](std::size_t i) -> const PixelFragment<kWords>& { return fragments[i]; },
+                             samples);
+  }
+
+  // The same for the `count` fragments fragment(0) .. fragment(count - 1):
+  // the rasteriser's, read where they lie in its tile rather than copied
+  // into a pixel's own list.
+  template <int kWords, typename Fragment>
+  PixelValue composite(std::size_t count, Fragment&& fragment, int samples) {
     FUR_DCHECK(samples >= 1 && samples <= SampleMask<kWords>::kMaxSamples);
     // Nearest first; the index breaks ties, so the order is the same however
     // sorted. One integer key a fragment: sorting them took half of a pixel's time
     // when they were (height, index) pairs compared field by field.
-    order_.resize(fragments.size());
-    for (std::size_t i = 0; i < fragments.size(); ++i)
-      order_[i] = std::uint64_t(~ascending_bits(fragments[i].z)) << 32 | static_cast<std::uint32_t>(i);
+    order_.resize(count);
+    for (std::size_t i = 0; i < count; ++i)
+      order_[i] = std::uint64_t(~ascending_bits(fragment(i).z)) << 32 | static_cast<std::uint32_t>(i);
     std::sort(order_.begin(), order_.end());
     const int lanes = padded(samples);
     transmitted_.assign(lanes, 0.0f);
@@ -96,7 +105,7 @@ class PixelCompositor {
     PixelValue v;
     bool shown = false;
     for (const std::uint64_t key : order_) {
-      const PixelFragment<kWords>& f = fragments[static_cast<std::uint32_t>(key)];
+      const PixelFragment<kWords>& f = fragment(static_cast<std::uint32_t>(key));
       const SampleMask<kWords> seen = f.covers & open;
       if (!seen.any()) continue;
       if (!shown) v.z = f.z, shown = true;
