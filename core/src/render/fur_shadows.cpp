@@ -131,7 +131,13 @@ FurShadows::FurShadows(const Strands& strands, const DepthField& field, const st
   const SplatSets fur = splat_sets(strands, summary, placements, full_detail);
 
   tbb::enumerable_thread_specific<Workspace> workspaces;
-  const std::size_t batch = maps_at_once(effective_resolution_, tbb::this_task_arena::max_concurrency());
+  // A thread builds one map at a time in its own workspace. Where memory
+  // allows a workspace for every thread, a batch holds a few maps a thread,
+  // so that a thread done with a dim (cheap) map takes the next rather than
+  // waiting for the other's full one; else it holds as many maps as fit.
+  const int threads = tbb::this_task_arena::max_concurrency();
+  const std::size_t at_once = maps_at_once(effective_resolution_, threads);
+  const std::size_t batch = at_once == static_cast<std::size_t>(std::max(1, threads)) ? 4 * at_once : at_once;
   for (std::size_t begin = 0; begin < lights.size(); begin += batch) {
     const std::size_t end = std::min(lights.size(), begin + batch);
     tbb::parallel_for(begin, end, [&](std::size_t l) {
