@@ -57,7 +57,8 @@ unsigned cover_lanes(const PieceTest& p, const float* x, const float* y, const f
   const __m128 radius = _mm_add_ps(_mm_set1_ps(p.radius), _mm_mul_ps(t, _mm_set1_ps(p.dr)));
   __m128 in = _mm_and_ps(_mm_cmpge_ps(t, _mm_setzero_ps()), _mm_cmplt_ps(t, _mm_set1_ps(1.0f)));
   in = _mm_and_ps(in, _mm_cmplt_ps(_mm_mul_ps(_mm_mul_ps(cross, cross), il2), _mm_mul_ps(radius, radius)));
-  in = _mm_and_ps(in, _mm_cmpgt_ps(_mm_add_ps(_mm_set1_ps(p.z), _mm_mul_ps(t, _mm_set1_ps(p.dz))), _mm_loadu_ps(floor)));
+  const __m128 height = _mm_add_ps(_mm_set1_ps(p.z), _mm_mul_ps(t, _mm_set1_ps(p.dz)));
+  in = _mm_and_ps(in, _mm_cmpgt_ps(height, _mm_loadu_ps(floor)));
   _mm_storeu_ps(t_sums, _mm_add_ps(_mm_loadu_ps(t_sums), _mm_and_ps(in, t)));
   return static_cast<unsigned>(_mm_movemask_ps(in));
 #else
@@ -99,8 +100,8 @@ class TileRaster {
  public:
   TileRaster(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed, int tx,
              int ty)
-      : ribbons_(ribbons), field_(field), samples_(samples), lanes_(PixelCompositor::padded(samples)), seed_(seed), tx_(tx), ty_(ty), x0_(tx * kTile),
-        y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
+      : ribbons_(ribbons), field_(field), samples_(samples), lanes_(PixelCompositor::padded(samples)), seed_(seed),
+        tx_(tx), ty_(ty), x0_(tx * kTile), y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
         y1_(std::min(y0_ + kTile, field.depth.height)) {}
 
   // A tile that no segment reaches keeps the layer's empty pixels. The rows

@@ -81,8 +81,8 @@ class PixelCompositor {
   // over `samples` samples, nearest first.
   template <int kWords>
   PixelValue composite(std::span<const PixelFragment<kWords>> fragments, int samples) {
-    return composite<kWords>(fragments.size(), [&](std::size_t i) -> const PixelFragment<kWords>& { return fragments[i]; },
-                             samples);
+    const auto at = [&](std::size_t i) -> const PixelFragment<kWords>& { return fragments[i]; };
+    return composite<kWords>(fragments.size(), at, samples);
   }
 
   // The same for the `count` fragments fragment(0) .. fragment(count - 1):
