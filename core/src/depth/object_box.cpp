@@ -4,26 +4,16 @@
 #include <cstring>
 #include <vector>
 
+#include "common/mask_spans.hpp"
 #include "common/parallel.hpp"
 
 namespace fur {
 
 PixelRect object_box(const Image& mask, int margin) {
-  // Per row, the first pixel inside and one past the last; rows are
-  // independent, then combined in order.
-  struct Span {
-    int begin, end;
-  };
-  std::vector<Span> rows(std::max(mask.height, 0));
-  for_each_row(mask.height, [&](int y) {
-    int begin = 0, end = mask.width;
-    while (begin < mask.width && !(mask.at(begin, y) > 0.0f)) ++begin;
-    while (end > begin && !(mask.at(end - 1, y) > 0.0f)) --end;
-    rows[y] = {begin, end};
-  });
+  const std::vector<RowSpan> rows = masked_row_spans(mask);
   PixelRect box{mask.width, mask.height, 0, 0};
   for (int y = 0; y < mask.height; ++y) {
-    if (rows[y].begin >= rows[y].end) continue;
+    if (rows[y].empty()) continue;
     box = {std::min(box.x0, rows[y].begin), std::min(box.y0, y), std::max(box.x1, rows[y].end),
            std::max(box.y1, y + 1)};
   }

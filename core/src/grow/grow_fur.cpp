@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include "common/mask_spans.hpp"
 #include "common/memory.hpp"
 #include "fur/error.hpp"
 #include "fur/grow.hpp"
@@ -44,28 +45,18 @@ RootDensity root_density(const DepthField& field, const FurMaps& maps, const Gro
 // quad whose four pixels are all outside has d_m = 0 (eq. 4.13) and no strand.
 // Skipping the rest of the row changes nothing but the time: on a photo whose
 // object covers a third of the frame most quads are outside.
-struct QuadSpan {
-  int begin = 0, end = 0;
-};
+using QuadSpan = RowSpan;
 
 std::vector<QuadSpan> quad_spans(const Image& mask) {
   const int quads_x = mask.width - 1, quads_y = mask.height - 1;
-  // Per pixel row, the first and one past the last pixel inside.
-  std::vector<QuadSpan> pixel_rows(std::max(mask.height, 0));
-  tbb::parallel_for(0, mask.height, [&](int y) {
-    int first = 0, last = mask.width;
-    while (first < mask.width && mask.at(first, y) == 0.0f) ++first;
-    while (last > first && mask.at(last - 1, y) == 0.0f) --last;
-    pixel_rows[y] = {first, last};
-  });
+  const std::vector<RowSpan> pixel_rows = masked_row_spans(mask);
   std::vector<QuadSpan> spans(std::max(quads_y, 0));
   for (int qy = 0; qy < quads_y; ++qy) {
-    const QuadSpan& a = pixel_rows[qy];
-    const QuadSpan& b = pixel_rows[qy + 1];
-    const bool a_empty = a.begin >= a.end, b_empty = b.begin >= b.end;
-    if (a_empty && b_empty) continue;
-    const int first = std::min(a_empty ? b.begin : a.begin, b_empty ? a.begin : b.begin);
-    const int last = std::max(a_empty ? b.end : a.end, b_empty ? a.end : b.end);
+    const RowSpan& a = pixel_rows[qy];
+    const RowSpan& b = pixel_rows[qy + 1];
+    if (a.empty() && b.empty()) continue;
+    const int first = std::min(a.empty() ? b.begin : a.begin, b.empty() ? a.begin : b.begin);
+    const int last = std::max(a.empty() ? b.end : a.end, b.empty() ? a.end : b.end);
     // Quad qx holds pixels qx and qx + 1.
     spans[qy] = {std::max(first - 1, 0), std::min(last, quads_x)};
   }
