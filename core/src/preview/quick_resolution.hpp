@@ -1,9 +1,9 @@
 #pragma once
-// The quick pass of the fur view at half the preview's size. Its cost is
-// the strands' and the covered pixels': at half the size a quarter of the
-// pixels, and with kPreviewStrandFraction of the strands a frame after a
-// change of a setting comes in about a tenth of a second on a 512 x 512
-// preview. The full pass follows at the preview's own size.
+// The quick pass of the fur view at half the preview's size. Its camera's
+// cost is the covered pixels': at half the size a quarter of them. On the
+// 512 x 512 preview of bench_preview that brought the first frame after a
+// change from 0.26-0.27 s to 0.14-0.20 s. The full pass follows at the
+// preview's own size.
 
 #include "fur/image.hpp"
 

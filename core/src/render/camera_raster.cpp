@@ -45,8 +45,8 @@ struct PieceTest {
 // each: their projection t onto the piece in [0, 1), their distance from its
 // centre line under its radius there and their height under its own. Adds t
 // of the covered ones to `t_sums`, lane by lane. SSE2 where the CPU has it,
-// the same arithmetic lane by lane elsewhere (the pixel's fragments were 40 %
-// of a dense frame's time, this test most of them).
+// the same arithmetic lane by lane elsewhere: the camera was 40 % of the
+// standard scene's time, and this runs for every pixel a piece reaches.
 unsigned cover_lanes(const PieceTest& p, const float* x, const float* y, const float* floor, float* t_sums) {
 #if defined(__SSE2__)
   const __m128 qx = _mm_sub_ps(_mm_loadu_ps(x), _mm_set1_ps(p.a.x));
