@@ -16,7 +16,7 @@ core_tests = {
   'marschner' : files('core/test_marschner.cpp'),
   'model_chart' : files('core/test_model_chart.cpp', 'core/png_file.cpp'),
   'fur_shadows' : files('core/test_fur_shadows.cpp'),
-  'render_kernels' : files('core/test_pixel_fragments.cpp', 'core/test_tile_bins.cpp'),
+  'render_kernels' : files('core/test_pixel_fragments.cpp', 'core/test_tile_bins.cpp', 'core/test_key_sort.cpp'),
   'fast_math' : files('core/test_fast_math.cpp'),
   'debug_check' : files('core/test_debug_check.cpp', 'core/test_debug_check_off.cpp'),
   'render' : files('core/test_render.cpp', 'core/test_light_sampler.cpp'),

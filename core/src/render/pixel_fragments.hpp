@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "common/debug_check.hpp"
+#include "common/key_sort.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -97,7 +98,7 @@ class PixelCompositor {
     order_.resize(count);
     for (std::size_t i = 0; i < count; ++i)
       order_[i] = std::uint64_t(~ascending_bits(fragment(i).z)) << 32 | static_cast<std::uint32_t>(i);
-    std::sort(order_.begin(), order_.end());
+    sort_keys(order_, sort_scratch_);
     const int lanes = padded(samples);
     transmitted_.assign(lanes, 0.0f);
     std::fill_n(transmitted_.begin(), samples, 1.0f);
@@ -169,6 +170,7 @@ class PixelCompositor {
   }
 
   std::vector<std::uint64_t> order_;  // per fragment: the inverted ascending bits of its height, then its index
+  std::vector<std::uint64_t> sort_scratch_;
   std::vector<float> transmitted_;
 };
 
