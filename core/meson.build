@@ -74,6 +74,7 @@ core_sources = files(
   'src/render/light_sampler.cpp',
   'src/render/matching_intensity.cpp',
   'src/render/camera_raster.cpp',
+  'src/render/piece_cover.cpp',
   'src/render/render_fur.cpp',
   'src/render/strand_ribbons.cpp',
   'src/render/tile_bins.cpp',

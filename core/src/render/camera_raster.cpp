@@ -12,14 +12,11 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "common/counting_sort.hpp"
 #include "common/random.hpp"
 #include "fur/error.hpp"
 #include "mesh/depth_mesh.hpp"
+#include "render/piece_cover.hpp"
 #include "render/pixel_fragments.hpp"
 #include "render/tile_bins.hpp"
 
@@ -32,49 +29,6 @@ constexpr int kTile = TileBins::kTileSize;
 float fraction(float v) { return v - std::floor(v); }
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-// A straight ribbon piece from a to a + d as the sample tests see it.
-struct PieceTest {
-  glm::vec2 a, d;
-  float inverse_length2;
-  float radius, dr;  // at a, and its change to the far end
-  float z, dz;
-};
-
-// Which of four samples (x, y, surface height) the piece covers, as a bit
-// each: their projection t onto the piece in [0, 1), their distance from its
-// centre line under its radius there and their height under its own. Adds t
-// of the covered ones to `t_sums`, lane by lane. SSE2 where the CPU has it,
-// the same arithmetic lane by lane elsewhere: the camera was 40 % of the
-// standard scene's time, and this runs for every pixel a piece reaches.
-unsigned cover_lanes(const PieceTest& p, const float* x, const float* y, const float* floor, float* t_sums) {
-#if defined(__SSE2__)
-  const __m128 qx = _mm_sub_ps(_mm_loadu_ps(x), _mm_set1_ps(p.a.x));
-  const __m128 qy = _mm_sub_ps(_mm_loadu_ps(y), _mm_set1_ps(p.a.y));
-  const __m128 dx = _mm_set1_ps(p.d.x), dy = _mm_set1_ps(p.d.y), il2 = _mm_set1_ps(p.inverse_length2);
-  const __m128 t = _mm_mul_ps(_mm_add_ps(_mm_mul_ps(qx, dx), _mm_mul_ps(qy, dy)), il2);
-  const __m128 cross = _mm_sub_ps(_mm_mul_ps(qx, dy), _mm_mul_ps(qy, dx));
-  const __m128 radius = _mm_add_ps(_mm_set1_ps(p.radius), _mm_mul_ps(t, _mm_set1_ps(p.dr)));
-  __m128 in = _mm_and_ps(_mm_cmpge_ps(t, _mm_setzero_ps()), _mm_cmplt_ps(t, _mm_set1_ps(1.0f)));
-  in = _mm_and_ps(in, _mm_cmplt_ps(_mm_mul_ps(_mm_mul_ps(cross, cross), il2), _mm_mul_ps(radius, radius)));
-  const __m128 height = _mm_add_ps(_mm_set1_ps(p.z), _mm_mul_ps(t, _mm_set1_ps(p.dz)));
-  in = _mm_and_ps(in, _mm_cmpgt_ps(height, _mm_loadu_ps(floor)));
-  _mm_storeu_ps(t_sums, _mm_add_ps(_mm_loadu_ps(t_sums), _mm_and_ps(in, t)));
-  return static_cast<unsigned>(_mm_movemask_ps(in));
-#else
-  unsigned covered = 0;
-  for (int lane = 0; lane < 4; ++lane) {
-    const float qx = x[lane] - p.a.x, qy = y[lane] - p.a.y;
-    const float t = (qx * p.d.x + qy * p.d.y) * p.inverse_length2;
-    const float cross = qx * p.d.y - qy * p.d.x, radius = p.radius + t * p.dr;
-    const bool in = t >= 0.0f && t < 1.0f && cross * cross * p.inverse_length2 < radius * radius &&
-                    p.z + t * p.dz > floor[lane];
-    t_sums[lane] += in ? t : 0.0f;
-    covered |= static_cast<unsigned>(in) << lane;
-  }
-  return covered;
-#endif
-}
 
 // A pixel's samples are placed when a ribbon piece first comes near it
 // (`placed`), so that pixels no strand reaches cost nothing; the fragments of
@@ -100,7 +54,7 @@ class TileRaster {
  public:
   TileRaster(const StrandRibbons& ribbons, const DepthField& field, int samples, std::uint64_t seed, int tx,
              int ty)
-      : ribbons_(ribbons), field_(field), samples_(samples), lanes_(PixelCompositor::padded(samples)), seed_(seed),
+      : ribbons_(ribbons), field_(field), samples_(samples), lanes_(cover_padded(samples)), seed_(seed),
         tx_(tx), ty_(ty), x0_(tx * kTile), y0_(ty * kTile), x1_(std::min(x0_ + kTile, field.depth.width)),
         y1_(std::min(y0_ + kTile, field.depth.height)) {}
 
@@ -207,32 +161,17 @@ class TileRaster {
       }
   }
 
-  // The piece's fragment in one pixel: the samples whose projection onto the
-  // piece falls in [0, 1) (half open, so consecutive pieces share no sample),
-  // that lie within its interpolated radius of the centre line and above the
-  // surface, tested four at a time (cover_lanes); its height, opacity and
-  // colour are the piece's at the mean position along it of the samples it covers.
+  // The piece's fragment in one pixel: the samples it covers (cover_samples),
+  // with its height, opacity and colour where they lie on average along it.
   void draw_pixel(const RibbonPoint& a, const RibbonPoint& b, glm::vec2 d, float inverse_length2, int pixel,
                   TileScratch<kWords>& tile) const {
     const std::size_t base = static_cast<std::size_t>(pixel) * lanes_;
     const PieceTest piece{a.xy, d, inverse_length2, a.radius, b.radius - a.radius, a.z, b.z - a.z};
     PixelFragment<kWords> f;
-    constexpr int kLanes = PixelCompositor::kLanes;
-    static_assert(kLanes == 4, "cover_lanes tests four samples");
-    float t_sums[kLanes] = {};
-    // Covered lanes counted four at a time: without POPCNT in the baseline
-    // instruction set std::popcount is a library call.
-    constexpr std::uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-    int n = 0;
-    for (int first = 0; first < lanes_; first += kLanes) {
-      const unsigned covered =
-          cover_lanes(piece, &tile.x[base + first], &tile.y[base + first], &tile.floor[base + first], t_sums);
-      f.covers.words[first >> 6] |= static_cast<std::uint64_t>(covered) << (first & 63);
-      n += kCount[covered];
-    }
-    if (n == 0) return;
-    // The look where the covered samples lie on average along the piece.
-    const float t = ((t_sums[0] + t_sums[1]) + (t_sums[2] + t_sums[3])) / static_cast<float>(n);
+    const PieceCover cover =
+        cover_samples(piece, &tile.x[base], &tile.y[base], &tile.floor[base], lanes_, f.covers.words);
+    if (cover.count == 0) return;
+    const float t = cover.t_sum / static_cast<float>(cover.count);
     f.z = a.z + t * piece.dz;
     f.alpha = a.alpha + t * (b.alpha - a.alpha);
     f.color = a.color + t * (b.color - a.color);
@@ -271,7 +210,7 @@ class TileRaster {
   const StrandRibbons& ribbons_;
   const DepthField& field_;
   const int samples_;
-  const int lanes_;  // samples_ rounded up to the compositor's lanes: a pixel's stride in the sample arrays
+  const int lanes_;  // samples_ rounded up to cover_samples' groups: a pixel's stride in the sample arrays
   const std::uint64_t seed_;
   const int tx_, ty_;
   const int x0_, y0_, x1_, y1_;  // the tile's pixels, x0 <= x < x1, y0 <= y < y1
@@ -315,7 +254,7 @@ std::uint64_t raster_thread_bytes(int samples) {
   // Per pixel its samples' lanes and bookkeeping; the fragments and their
   // order by pixel, the fragments' array up to twice kMaxFragments when the
   // band's last segment overflows it.
-  return pixels * (PixelCompositor::padded(samples) * 3 * sizeof(float) + 1 + sizeof(std::uint32_t)) +
+  return pixels * (cover_padded(samples) * 3 * sizeof(float) + 1 + sizeof(std::uint32_t)) +
          2 * kMaxFragments * (fragment + sizeof(std::uint32_t));
 }
 
