@@ -125,41 +125,47 @@ class PixelCompositor {
  private:
   // The samples `seen` of a fragment of opacity `alpha`: returns the light
   // they pass it (the sum of their transmittances), then dims them by it and
-  // closes in `open` those that became opaque.
+  // closes in `open` those that became opaque. Four samples at a time, SSE2
+  // where the CPU has it (the sum kept in a register), the same arithmetic
+  // lane by lane elsewhere.
   template <int kWords>
   float pass_through(const SampleMask<kWords>& seen, int lanes, float alpha, SampleMask<kWords>& open) {
-    float through[kLanes] = {};
+#if defined(__SSE2__)
+    const __m128 bits = _mm_castsi128_ps(_mm_setr_epi32(1, 2, 4, 8)), kept = _mm_set1_ps(1.0f - alpha);
+    const __m128 one = _mm_set1_ps(1.0f), closed = _mm_set1_ps(1.0f - kOpaque);
+    __m128 through = _mm_setzero_ps();
     for (int first = 0; first < lanes; first += kLanes) {
       const unsigned group = static_cast<unsigned>(seen.words[first >> 6] >> (first & 63)) & 0xFu;
       if (group == 0) continue;
-      const unsigned opaque = dim_group(&transmitted_[first], group, alpha, through);
+      const __m128i lane_bits = _mm_castps_si128(bits);
+      const __m128 set = _mm_castsi128_ps(
+          _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(group)), lane_bits), lane_bits));
+      const __m128 before = _mm_loadu_ps(&transmitted_[first]);
+      through = _mm_add_ps(through, _mm_and_ps(set, before));
+      const __m128 after = _mm_mul_ps(before, _mm_or_ps(_mm_and_ps(set, kept), _mm_andnot_ps(set, one)));
+      _mm_storeu_ps(&transmitted_[first], after);
+      const unsigned opaque = static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(after, closed)));
       open.words[first >> 6] &= ~(static_cast<std::uint64_t>(opaque & group) << (first & 63));
     }
-    return (through[0] + through[1]) + (through[2] + through[3]);
-  }
-
-  // Four samples' transmittances t: the lanes set in `group` add t to
-  // `through` and are multiplied by 1 - alpha. Returns the lanes now opaque.
-  static unsigned dim_group(float* t, unsigned group, float alpha, float* through) {
-#if defined(__SSE2__)
-    const __m128 set = _mm_castsi128_ps(_mm_cmpeq_epi32(
-        _mm_and_si128(_mm_set1_epi32(static_cast<int>(group)), _mm_setr_epi32(1, 2, 4, 8)), _mm_setr_epi32(1, 2, 4, 8)));
-    const __m128 before = _mm_loadu_ps(t);
-    _mm_storeu_ps(through, _mm_add_ps(_mm_loadu_ps(through), _mm_and_ps(set, before)));
-    const __m128 factor = _mm_or_ps(_mm_and_ps(set, _mm_set1_ps(1.0f - alpha)), _mm_andnot_ps(set, _mm_set1_ps(1.0f)));
-    const __m128 after = _mm_mul_ps(before, factor);
-    _mm_storeu_ps(t, after);
-    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(after, _mm_set1_ps(1.0f - kOpaque))));
+    float sums[kLanes];
+    _mm_storeu_ps(sums, through);
 #else
-    unsigned opaque = 0;
-    for (int lane = 0; lane < kLanes; ++lane) {
-      const bool in = (group >> lane) & 1u;
-      through[lane] += in ? t[lane] : 0.0f;
-      t[lane] *= in ? 1.0f - alpha : 1.0f;
-      if (t[lane] <= 1.0f - kOpaque) opaque |= 1u << lane;
+    float sums[kLanes] = {};
+    for (int first = 0; first < lanes; first += kLanes) {
+      const unsigned group = static_cast<unsigned>(seen.words[first >> 6] >> (first & 63)) & 0xFu;
+      if (group == 0) continue;
+      unsigned opaque = 0;
+      for (int lane = 0; lane < kLanes; ++lane) {
+        float& t = transmitted_[first + lane];
+        const bool in = (group >> lane) & 1u;
+        sums[lane] += in ? t : 0.0f;
+        t *= in ? 1.0f - alpha : 1.0f;
+        if (t <= 1.0f - kOpaque) opaque |= 1u << lane;
+      }
+      open.words[first >> 6] &= ~(static_cast<std::uint64_t>(opaque & group) << (first & 63));
     }
-    return opaque;
 #endif
+    return (sums[0] + sums[1]) + (sums[2] + sums[3]);
   }
 
   // The bits of a float as an unsigned integer that orders as the floats do
