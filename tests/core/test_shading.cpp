@@ -70,6 +70,28 @@ TEST(KajiyaKay, DiffuseAtSixtyDegrees) {
   expect_near(diffuse_only(10.0f).shade(g, l, kd), kd * 0.2373047f);
 }
 
+TEST(KajiyaKay, WholeHalfPowersMatchTheirFractionalNeighbours) {
+  // Even powers up to 128 are taken by multiplying (0.75^5 by hand above),
+  // odd ones as exp2 of a logarithm. Each even one must be sin^P to float
+  // precision and lie between its odd neighbours, as sin^P falls with P.
+  const glm::vec3 kd(1.0f);
+  const HairGeometry g{.tangent = kX, .to_eye = kZ};
+  for (float degrees : {10.0f, 35.0f, 60.0f, 85.0f})
+    for (float power = 2.0f; power <= 128.0f; power += 2.0f) {
+      const glm::vec3 l = in_xy_plane(degrees);
+      const float at = diffuse_only(power).shade(g, l, kd).r;
+      const float below = diffuse_only(power - 1.0f).shade(g, l, kd).r;
+      const float above = diffuse_only(power + 1.0f).shade(g, l, kd).r;
+      // The model's own sin^2 in float, raised in double: what is left is the
+      // multiplications' rounding, and the flush to 0 below the normal floats.
+      const double sine2 = 1.0f - l.x * l.x, expected = std::pow(sine2, power / 2.0);
+      EXPECT_NEAR(at, expected < std::numeric_limits<float>::min() ? 0.0 : expected, 1e-6 * expected)
+          << "P " << power << " at " << degrees << " degrees";
+      EXPECT_LE(at, below * 1.000001f);
+      EXPECT_GE(at, above * 0.999999f);
+    }
+}
+
 TEST(KajiyaKay, DiffuseIgnoresTheTangentsSign) {
   const glm::vec3 kd(1.0f);
   const glm::vec3 l = in_xy_plane(60.0f);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <glm/common.hpp>
@@ -13,23 +14,43 @@ namespace fur {
 
 namespace {
 
+// x^n for a whole n >= 1, by squaring: log2(n) + 1 multiplications at most.
+float whole_power(float x, int n) {
+  float result = n & 1 ? x : 1.0f;
+  while (n >>= 1) {
+    x *= x;
+    if (n & 1) result *= x;
+  }
+  return result;
+}
+
+// The largest half power taken by squaring (six squarings).
+constexpr float kMaxWholeHalfPower = 64.0f;
+
 // sin(t, x)^power for unit t and x, written as (1 - (t.x)^2)^(power/2) as in 4.22.
 // Rounding can take 1 - (t.x)^2 a hair below 0 when t is parallel to x, and a
 // negative base to a fractional power is NaN; clamping gives the true value, 0.
-// As exp2 of a logarithm, flushed to 0 where the result would be denormal:
-// the renderer calls this twice per strand point and light, and std::pow's
-// underflow path (a high specular power far from the highlight) costs ten
-// times its usual time.
+// Where power/2 is a whole number (the default diffuse power, 10, makes it 5)
+// by multiplications; otherwise as exp2 of a logarithm, flushed to 0 where the
+// result would be denormal: the renderer calls this twice per strand point
+// and light, and std::pow's underflow path (a high specular power far from
+// the highlight) costs ten times its usual time.
 float sine_power(const glm::vec3& t, const glm::vec3& x, float power) {
   if (power == 0.0f) return 1.0f;
   const float cosine = glm::dot(t, x);
   const float sine_squared = std::max(0.0f, 1.0f - cosine * cosine);
   if (sine_squared <= 0.0f) return 0.0f;
+  const float half = 0.5f * power;
   // log2 x <= (x - 1) / ln 2: where even that bound puts the exponent below
   // the flush to 0 (with a step to spare for log2's rounding), the result is 0
   // without the logarithm. A high specular power is 0 for most lights.
-  if (0.5f * power * (sine_squared - 1.0f) * std::numbers::log2e_v<float> < -127.0f) return 0.0f;
-  const float exponent = 0.5f * power * std::log2(sine_squared);
+  if (half * (sine_squared - 1.0f) * std::numbers::log2e_v<float> < -127.0f) return 0.0f;
+  if (half >= 1.0f && half <= kMaxWholeHalfPower && half == std::floor(half)) {
+    // The powers on the way are greater than the result, so only it can be denormal.
+    const float result = whole_power(sine_squared, static_cast<int>(half));
+    return result < std::numeric_limits<float>::min() ? 0.0f : result;
+  }
+  const float exponent = half * std::log2(sine_squared);
   return exponent < -126.0f ? 0.0f : std::exp2(exponent);
 }
 
