@@ -47,9 +47,11 @@ TEST(LightSampler, NeverChoosesADarkLight) {
     }
 }
 
-// The search from the guide finds what a binary search over the cumulative
-// shares finds, for 65 lights of random energies (some dark) at random u.
-TEST(LightSampler, GuidedSearchMatchesABinarySearch) {
+// The count within a stratum's lights finds what a binary search over the
+// cumulative shares finds, for 65 lights of random energies (some dark) at
+// random u and at both ends of every stratum (xi = 0, and the float just
+// below 1, whose i + xi rounds up to i + 1).
+TEST(LightSampler, StratumSearchMatchesABinarySearch) {
   std::vector<float> energies;
   Random random(1, 2, 3);
   for (int l = 0; l < 65; ++l) energies.push_back(l % 7 == 3 ? 0.0f : 10.0f * random.uniform() * random.uniform());
@@ -60,7 +62,7 @@ TEST(LightSampler, GuidedSearchMatchesABinarySearch) {
   for (float& c : cdf) c /= total;
   for (int n = 0; n < 20000; ++n) {
     const int i = n % 8;
-    const float xi = random.uniform();
+    const float xi = n < 8 ? 0.0f : n < 16 ? 0x1.fffffep-1f : random.uniform();
     const float u = (i + xi) / 8;
     const std::size_t expected =
         std::min<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin(), cdf.size() - 1);

@@ -7,9 +7,6 @@
 namespace fur {
 namespace {
 
-// Guide cells a light: about one light a cell, so that a search takes a step or two.
-constexpr std::size_t kGuideCellsPerLight = 2;
-
 float energy(const DirectionalLight& light) {
   return rec709_luminance(light.color.r, light.color.g, light.color.b);
 }
@@ -34,10 +31,15 @@ LightSampler::LightSampler(const LightSet& lights, int samples) {
     const float pdf = cdf_[light] - (light > 0 ? cdf_[light - 1] : 0.0f);
     weights_.push_back(pdf > 0.0f ? 1.0f / (pdf * samples_) : 0.0f);
   }
-  guide_.resize(kGuideCellsPerLight * n);
-  for (std::size_t c = 0; c < guide_.size(); ++c)
-    guide_[c] = static_cast<std::uint32_t>(
-        std::upper_bound(cdf_.begin(), cdf_.end(), static_cast<float>(c) / guide_.size()) - cdf_.begin());
+  // Stratum i's u = (i + xi) / samples for xi in [0, 1) lies between these
+  // two (rounding can take i + xi up to i + 1), and upper_bound never falls.
+  const auto upper_bound_at = [&](float u) {
+    return static_cast<std::uint32_t>(std::upper_bound(cdf_.begin(), cdf_.end(), u) - cdf_.begin());
+  };
+  for (int i = 0; i < samples_; ++i) {
+    first_.push_back(upper_bound_at((i + 0.0f) / samples_));
+    last_.push_back(upper_bound_at((i + 1.0f) / samples_));
+  }
 }
 
 }  // namespace fur

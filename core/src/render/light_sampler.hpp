@@ -28,10 +28,13 @@ class LightSampler {
 
  private:
   std::vector<float> cdf_;  // cumulative energy share of the lights
-  // guide_[c]: the first light whose cdf_ exceeds c / guide_.size(), where
-  // the search for a u in that cell starts (a few steps, where a binary
-  // search over all the lights mispredicted its branches at every step).
-  std::vector<std::uint32_t> guide_;
+  // Per stratum i: its choice is one of the lights first_[i] .. last_[i],
+  // those whose share overlaps it. The choice counts the cdf_ steps at or
+  // below u among them, a fixed number of compares for each stratum: the
+  // search from a guide table that this replaced took a varying number of
+  // steps, and its branches mispredicted (a third of choosing and looking
+  // up the lights of a point).
+  std::vector<std::uint32_t> first_, last_;
   std::vector<float> weights_;  // per light: 1 / (pdf * samples), 0 for a dark one
   int samples_ = 0;
   bool all_ = false;
@@ -40,13 +43,11 @@ class LightSampler {
 inline LightChoice LightSampler::choose(int i, float xi) const {
   if (all_) return {static_cast<std::size_t>(i), 1.0f};
   const float u = (i + xi) / samples_;
-  // The first light whose cdf_ exceeds u (std::upper_bound's answer), from
-  // the guide: back where rounding put u's cell a step too far, then forward.
-  const std::size_t cell = std::min(static_cast<std::size_t>(std::max(u, 0.0f) * guide_.size()), guide_.size() - 1);
-  std::size_t first = guide_[cell];
-  while (first > 0 && cdf_[first - 1] > u) --first;
-  while (first < cdf_.size() && cdf_[first] <= u) ++first;
-  const std::size_t light = std::min<std::size_t>(first, cdf_.size() - 1);
+  // The first light whose cdf_ exceeds u (std::upper_bound's answer): cdf_
+  // never falls, so it is first_[i] plus the steps from there at or below u.
+  std::size_t light = first_[i];
+  for (std::size_t j = first_[i]; j < last_[i]; ++j) light += cdf_[j] <= u;
+  light = std::min<std::size_t>(light, cdf_.size() - 1);
   return {light, weights_[light]};
 }
 
