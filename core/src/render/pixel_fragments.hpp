@@ -135,8 +135,9 @@ class PixelCompositor {
     const __m128 one = _mm_set1_ps(1.0f), closed = _mm_set1_ps(1.0f - kOpaque);
     __m128 through = _mm_setzero_ps();
     for (int first = 0; first < lanes; first += kLanes) {
+      // Every group, the empty ones too (they change nothing): skipping them
+      // mispredicted.
       const unsigned group = static_cast<unsigned>(seen.words[first >> 6] >> (first & 63)) & 0xFu;
-      if (group == 0) continue;
       const __m128i lane_bits = _mm_castps_si128(bits);
       const __m128 set = _mm_castsi128_ps(
           _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(group)), lane_bits), lane_bits));
