@@ -174,6 +174,25 @@ TEST(GrowFur, AStrongStylingVectorBendsTheStrandTowardIt) {
   }
 }
 
+// Eqs. 4.17-4.19 are solved, not stepped: half the segments give the same
+// strands, every other point of them (up to the arc length each is scaled
+// to, measured along its own points). The preview's quick strands rely on it.
+TEST(GrowFur, AStrandsShapeDoesNotDependOnItsSegments) {
+  DepthField field = plane(64, 0.3f);
+  GrowSettings s;  // default styling and randomness
+  s.hair_length = 0.1f;  // 6.4 pixels
+  s.g_strength = 4.0f;
+  GrowSettings half = s;
+  half.hair_segments = s.hair_segments / 2;
+  const Strands fine = grow_fur(field, {}, s), coarse = grow_fur(field, {}, half);
+  ASSERT_EQ(fine.strand_count(), coarse.strand_count());
+  ASSERT_GT(fine.strand_count(), 100u);
+  for (std::size_t i = 0; i < fine.strand_count(); ++i)
+    for (int j = 0; j <= half.hair_segments; ++j)
+      ASSERT_LT(glm::distance(coarse.path_point(i, j), fine.path_point(i, 2 * j)), 0.02f * 6.4f)
+          << "strand " << i << ", point " << j;
+}
+
 TEST(GrowFur, ArcLengthIsHairLengthTimesTheLengthMap) {
   DepthField field = plane(100);
   FurMaps maps;

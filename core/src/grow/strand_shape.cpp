@@ -37,15 +37,17 @@ glm::vec3 combing(const ShapeContext& c, const glm::vec3& root) {
   return c.settings.comb_strength * glm::vec3(2.0f * red - 1.0f, 1.0f - 2.0f * green, 0.0f);
 }
 
-// Eqs. 4.17-4.19 with unit mass and unit flight time in `segments` steps:
-// a = g, v0 = n + r, p0 = s (semi-implicit Euler).
-void fly_particle(const glm::vec3& root, glm::vec3 velocity, const glm::vec3& acceleration,
+// Eqs. 4.17-4.19 with unit mass and unit flight time: a = g, v0 = n + r,
+// p0 = s. The force is constant, so the particle flies the parabola
+// p(t) = s + v0 t + a t^2 / 2, taken at t = j / segments. Solved exactly
+// rather than stepped (semi-implicit Euler steps bent the strand by a dt / 2
+// more at the root), so that a strand's shape does not depend on how many
+// segments it has: the preview's quick strands have half as many.
+void fly_particle(const glm::vec3& root, const glm::vec3& velocity, const glm::vec3& acceleration,
                   int segments, std::vector<glm::vec3>& path) {
-  const float dt = 1.0f / segments;
-  path[0] = root;
-  for (int j = 1; j <= segments; ++j) {
-    velocity += acceleration * dt;
-    path[j] = path[j - 1] + velocity * dt;
+  for (int j = 0; j <= segments; ++j) {
+    const float t = static_cast<float>(j) / segments;
+    path[j] = root + velocity * t + acceleration * (0.5f * t * t);
   }
 }
 
