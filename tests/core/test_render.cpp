@@ -254,5 +254,23 @@ TEST(RenderFur, QuickSettingsKeepTheCoverage) {
   EXPECT_THROW(quick_render_settings(full, 0.0f), Error);
 }
 
+// Quick strands have half the segments, within bounds a curl needs.
+TEST(RenderFur, QuickStrandsHaveHalfTheSegments) {
+  GrowSettings full;
+  full.hair_segments = 8;
+  EXPECT_EQ(quick_render_settings({.grow = full}, 0.1f).grow.hair_segments, 4);
+  full.hair_segments = 20;
+  EXPECT_EQ(quick_segments(full), 10);
+  full.hair_segments = 6;
+  EXPECT_EQ(quick_segments(full), kQuickMinSegments);
+  full.hair_segments = 3;  // never more than the full strands have
+  EXPECT_EQ(quick_segments(full), 3);
+  // Four segments a turn of curl: 2.5 turns keep 10 of 12.
+  full.hair_segments = 12, full.curl = 0.2f, full.curl_turns = 2.5f;
+  EXPECT_EQ(quick_segments(full), 10);
+  full.curl = 0.0f;  // no curl, no such need
+  EXPECT_EQ(quick_segments(full), 6);
+}
+
 }  // namespace
 }  // namespace fur

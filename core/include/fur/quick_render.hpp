@@ -12,11 +12,19 @@ namespace fur {
 // one sample a pixel; at most kQuickLights lights from the image
 // (kQuickLights when the count comes from `magnitude`), kQuickLightSamples of
 // them a strand point; shadow maps of at most kQuickShadowResolution texels a
-// side. Everything else, the seed included, stays. Throws fur::Error for f
-// outside (0, 1].
+// side; strands of half the curve segments (quick_segments). Everything else,
+// the seed included, stays. Throws fur::Error for f outside (0, 1].
 inline constexpr int kQuickLights = 8;
 inline constexpr int kQuickLightSamples = 4;
 inline constexpr int kQuickShadowResolution = 96;
 Settings quick_render_settings(const Settings& full, float strand_fraction);
+
+// The quick strands' curve segments: half of `full`'s hair_segments, but at
+// least kQuickMinSegments, and kQuickMinSegments a turn of curl, and never
+// more than `full` has. A segment's points are shaded, splatted into every
+// shadow map and cut for the camera, so the quick frame's work goes with
+// them; the strands stay B-spline curves, as smooth at the preview's size.
+inline constexpr int kQuickMinSegments = 4;
+int quick_segments(const GrowSettings& full);
 
 }  // namespace fur

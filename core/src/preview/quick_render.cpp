@@ -7,6 +7,11 @@
 
 namespace fur {
 
+int quick_segments(const GrowSettings& full) {
+  const int curled = full.curl > 0.0f ? static_cast<int>(std::ceil(kQuickMinSegments * full.curl_turns)) : 0;
+  return std::min(full.hair_segments, std::max({kQuickMinSegments, curled, full.hair_segments / 2}));
+}
+
 Settings quick_render_settings(const Settings& full, float strand_fraction) {
   if (!(strand_fraction > 0.0f && strand_fraction <= 1.0f))
     throw Error("quick render: the strand fraction must be in (0, 1]");
@@ -19,6 +24,7 @@ Settings quick_render_settings(const Settings& full, float strand_fraction) {
   quick.grow.hair_density = full.grow.hair_density * strand_fraction;
   quick.grow.hair_width = full.grow.hair_width / (strand_fraction * opacity_gain);
   quick.grow.fur_opacity = full.grow.fur_opacity * opacity_gain;
+  quick.grow.hair_segments = quick_segments(full.grow);
   quick.render.samples = 1;
   quick.render.light_samples = std::min(full.render.light_samples, kQuickLightSamples);
   quick.light.light_count = full.light.light_count > 0 ? std::min(full.light.light_count, kQuickLights) : kQuickLights;
