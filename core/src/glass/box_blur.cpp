@@ -23,16 +23,41 @@ void box_line(float* line, int n, std::size_t stride, int r, std::vector<float>&
   }
 }
 
+// box_line down every column, a strip of neighbouring columns at a time and
+// a row of the strip after another: the same sums in the same order, read
+// along rows. Column by column, every value read was on a cache line of its
+// own (the blur took a fifth of the standard scene's colour stage).
+void box_columns(Image& image, int r) {
+  const std::size_t row = static_cast<std::size_t>(image.channels) * image.width;
+  const int n = image.height;
+  constexpr std::size_t kStrip = 256;  // floats
+  tbb::parallel_for(std::size_t(0), (row + kStrip - 1) / kStrip, [&](std::size_t strip) {
+    const std::size_t x0 = strip * kStrip, w = std::min(row, x0 + kStrip) - x0;
+    std::vector<float> copy(w * n);
+    for (int y = 0; y < n; ++y) std::copy_n(&image.pixels[y * row + x0], w, &copy[y * w]);
+    const auto at = [&](int y) { return &copy[std::clamp(y, 0, n - 1) * w]; };
+    std::vector<double> sum(w, 0.0);
+    for (int i = -r; i <= r; ++i)
+      for (std::size_t k = 0; k < w; ++k) sum[k] += at(i)[k];
+    const double scale = 1.0 / (2 * r + 1);
+    for (int y = 0; y < n; ++y) {
+      float* out = &image.pixels[y * row + x0];
+      const float *in = at(y + r + 1), *out_of_box = at(y - r);
+      for (std::size_t k = 0; k < w; ++k) {
+        out[k] = static_cast<float>(sum[k] * scale);
+        sum[k] += in[k] - out_of_box[k];
+      }
+    }
+  });
+}
+
 void box_pass(Image& image, int r) {
   const std::size_t channels = image.channels, row = channels * image.width;
   tbb::parallel_for(0, image.height * image.channels, [&](int k) {  // rows
     std::vector<float> copy;
     box_line(&image.pixels[(k / channels) * row + k % channels], image.width, channels, r, copy);
   });
-  tbb::parallel_for(0, image.width * image.channels, [&](int k) {  // columns
-    std::vector<float> copy;
-    box_line(&image.pixels[(k / channels) * channels + k % channels], image.height, row, r, copy);
-  });
+  box_columns(image, r);
 }
 
 }  // namespace
