@@ -4,10 +4,10 @@
 // roots are placed on it and the renderers ray-trace it, so it is plain data in
 // a layout Embree can share without a copy (structure of arrays, padded).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <algorithm>
 #include <vector>
 
 #include <glm/vec2.hpp>

@@ -131,14 +131,14 @@ class PixelCompositor {
   template <int kWords>
   float pass_through(const SampleMask<kWords>& seen, int lanes, float alpha, SampleMask<kWords>& open) {
 #if defined(__SSE2__)
-    const __m128 bits = _mm_castsi128_ps(_mm_setr_epi32(1, 2, 4, 8)), kept = _mm_set1_ps(1.0f - alpha);
+    const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128 kept = _mm_set1_ps(1.0f - alpha);
     const __m128 one = _mm_set1_ps(1.0f), closed = _mm_set1_ps(1.0f - kOpaque);
     __m128 through = _mm_setzero_ps();
     for (int first = 0; first < lanes; first += kLanes) {
       // Every group, the empty ones too (they change nothing): skipping them
       // mispredicted.
       const unsigned group = static_cast<unsigned>(seen.words[first >> 6] >> (first & 63)) & 0xFu;
-      const __m128i lane_bits = _mm_castps_si128(bits);
       const __m128 set = _mm_castsi128_ps(
           _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(group)), lane_bits), lane_bits));
       const __m128 before = _mm_loadu_ps(&transmitted_[first]);
