@@ -50,7 +50,7 @@ TEST(LightSampler, NeverChoosesADarkLight) {
 // The count within a stratum's lights finds what a binary search over the
 // cumulative shares finds, for 65 lights of random energies (some dark) at
 // random u and at both ends of every stratum (xi = 0, and the float just
-// below 1, whose i + xi rounds up to i + 1).
+// below 1, with which i + xi rounds up to i + 1 for i >= 1).
 TEST(LightSampler, StratumSearchMatchesABinarySearch) {
   std::vector<float> energies;
   Random random(1, 2, 3);

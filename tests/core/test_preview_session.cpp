@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fur/add_fur.hpp"
 #include "fur/error.hpp"
 #include "fur/glass.hpp"
 #include "fur/preview_session.hpp"
@@ -19,7 +20,6 @@
 #include "fur/relief.hpp"
 #include "fur/render.hpp"
 #include "fur/strand_preview.hpp"
-#include "fur/add_fur.hpp"
 #include "preview/quick_resolution.hpp"
 #include "preview_scene.hpp"
 
@@ -151,7 +151,7 @@ TEST(PreviewSession, FurCoversTheObjectAndLeavesTheFarBackgroundAlone) {
     EXPECT_GT(furry, inside / 2) << (pass == PreviewPass::quick ? "quick" : "full");
     change[int(pass)] /= 3.0 * inside;
   }
-  // A twentieth of the strands, thicker and more opaque, cover about as much.
+  // A tenth of the strands, thicker and more opaque, cover about as much.
   EXPECT_GT(change[0], 5.0);
   EXPECT_NEAR(change[0], change[1], 0.3 * change[1]);
 }

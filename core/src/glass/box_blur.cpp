@@ -26,7 +26,8 @@ void box_line(float* line, int n, std::size_t stride, int r, std::vector<float>&
 // box_line down every column, a strip of neighbouring columns at a time and
 // a row of the strip after another: the same sums in the same order, read
 // along rows. Column by column, every value read was on a cache line of its
-// own (the blur took a fifth of the standard scene's colour stage).
+// own (box_line, rows and columns, was 0.3 s of CPU in a profile of
+// `fur render` on a 1024 x 1024 photo).
 void box_columns(Image& image, int r) {
   const std::size_t row = static_cast<std::size_t>(image.channels) * image.width;
   const int n = image.height;

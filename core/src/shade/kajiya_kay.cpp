@@ -14,7 +14,7 @@ namespace fur {
 
 namespace {
 
-// x^n for a whole n >= 1, by squaring: log2(n) + 1 multiplications at most.
+// x^n for a whole n >= 1, by squaring: at most 2 log2(n) multiplications.
 float whole_power(float x, int n) {
   float result = n & 1 ? x : 1.0f;
   while (n >>= 1) {
