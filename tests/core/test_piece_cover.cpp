@@ -54,6 +54,8 @@ TEST(PieceCover, CoversTheSamplesTheDefinitionSays) {
 }
 
 TEST(PieceCover, EveryPathGivesTheSameBits) {
+  if (!cover_path_available(CoverPath::sse2) && !cover_path_available(CoverPath::avx2))
+    GTEST_SKIP() << "no vector path on this machine to compare with the lane-by-lane one";
   std::mt19937 random(11);
   std::uniform_real_distribution<float> at(0.0f, 3.0f), radius(0.05f, 1.5f), height(-1.0f, 1.0f);
   int compared = 0;
@@ -76,7 +78,7 @@ TEST(PieceCover, EveryPathGivesTheSameBits) {
       ++compared;
     }
   }
-  EXPECT_GT(compared, 0) << "no vector path on this machine to compare";
+  EXPECT_GT(compared, 0);
 }
 
 }  // namespace
