@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "fur/luminance.hpp"
 #include "image_io.hpp"
 #include "stored_pixels.hpp"
@@ -35,17 +38,43 @@ std::string describe(const StoredPixels& stored) {
          bit_depth_name(layout.type) + " " + channels + " " + io::format_name(stored.format);
 }
 
-// Linear colour by our rule: integer data is sRGB-encoded, float data linear.
+// `body(i)` for every pixel i of `stored`, the pixels shared among the threads.
+template <typename Body>
+void for_each_pixel(const StoredPixels& stored, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stored.pixel_count()), [&](const auto& pixels) {
+    for (std::size_t i = pixels.begin(); i < pixels.end(); ++i) body(i);
+  });
+}
+
+// Our rule's decoding of a stored value: integer data is sRGB-encoded, float
+// data linear. Values that are codes (code / code_top) are decoded from a
+// table of every code: the same floats as srgb_to_linear, without a power
+// for each of a 12-megapixel photo's 36 M samples.
+class ValueDecoder {
+ public:
+  explicit ValueDecoder(const io::StoredLayout& layout) : layout_(layout) {
+    if (layout.integer && layout.code_top > 0)
+      for (unsigned code = 0; code <= layout.code_top; ++code)
+        table_.push_back(srgb_to_linear(static_cast<float>(code / double(layout.code_top))));
+  }
+  float operator()(float v) const {
+    if (!table_.empty()) return table_[static_cast<std::size_t>(std::lround(v * static_cast<float>(layout_.code_top)))];
+    return layout_.integer ? srgb_to_linear(v) : v;
+  }
+
+ private:
+  const io::StoredLayout& layout_;
+  std::vector<float> table_;
+};
+
 fur::Image linear_color(const StoredPixels& stored) {
   fur::Image color(stored.width, stored.height, 3);
   const int stride = stored.stride();
-  for (std::size_t i = 0; i < stored.pixel_count(); ++i) {
+  const ValueDecoder decode(stored.layout);
+  for_each_pixel(stored, [&](std::size_t i) {
     const float* pixel = &stored.values[i * stride];
-    for (int c = 0; c < 3; ++c) {
-      const float v = stored.layout.grey ? pixel[0] : pixel[c];
-      color.pixels[i * 3 + c] = stored.layout.integer ? srgb_to_linear(v) : v;
-    }
-  }
+    for (int c = 0; c < 3; ++c) color.pixels[i * 3 + c] = decode(stored.layout.grey ? pixel[0] : pixel[c]);
+  });
   return color;
 }
 
@@ -53,8 +82,7 @@ fur::Image alpha_channel(const StoredPixels& stored) {
   if (!stored.layout.alpha) return {};
   fur::Image alpha(stored.width, stored.height, 1);
   const int stride = stored.stride();
-  for (std::size_t i = 0; i < stored.pixel_count(); ++i)
-    alpha.pixels[i] = stored.values[i * stride + stride - 1];
+  for_each_pixel(stored, [&](std::size_t i) { alpha.pixels[i] = stored.values[i * stride + stride - 1]; });
   return alpha;
 }
 
@@ -76,6 +104,11 @@ void replace_nonfinite(fur::Image& image, std::vector<bool>& touched) {
   }
 }
 
+// Channel c (0-2) of pixel i as stored, clamped to [0,1]; grey repeated.
+float stored_channel(const StoredPixels& stored, std::size_t i, int c) {
+  return io::clamp01(stored.values[i * stored.stride() + (stored.layout.grey ? 0 : c)]);
+}
+
 }  // namespace
 
 LoadedImage load_image(const fs::path& file) {
@@ -85,6 +118,7 @@ LoadedImage load_image(const fs::path& file) {
   loaded.alpha = alpha_channel(stored);
   loaded.floating_point = !stored.layout.integer;
   loaded.description = describe(stored);
+  if (stored.layout.integer) return loaded;  // integer samples are all finite
   std::vector<bool> touched(stored.pixel_count(), false);
   replace_nonfinite(loaded.color, touched);
   replace_nonfinite(loaded.alpha, touched);
@@ -96,22 +130,20 @@ LoadedImage load_image(const fs::path& file) {
 fur::Image load_direction_map(const fs::path& file) {
   const StoredPixels stored = io::read_stored(file);
   fur::Image map(stored.width, stored.height, 3);
-  const int stride = stored.stride();
-  for (std::size_t i = 0; i < stored.pixel_count(); ++i) {
-    const float* pixel = &stored.values[i * stride];
-    for (int c = 0; c < 3; ++c) map.pixels[3 * i + c] = io::clamp01(pixel[stored.layout.grey ? 0 : c]);
-  }
+  for_each_pixel(stored, [&](std::size_t i) {
+    for (int c = 0; c < 3; ++c) map.pixels[3 * i + c] = stored_channel(stored, i, c);
+  });
   return map;
 }
 
 fur::Image load_map(const fs::path& file) {
-  const fur::Image rgb = load_direction_map(file);  // the stored values, grey repeated
-  fur::Image map(rgb.width, rgb.height, 1);
-  for (std::size_t i = 0; i < map.pixel_count(); ++i) {
-    const float r = rgb.pixels[3 * i], g = rgb.pixels[3 * i + 1], b = rgb.pixels[3 * i + 2];
+  const StoredPixels stored = io::read_stored(file);
+  fur::Image map(stored.width, stored.height, 1);
+  for_each_pixel(stored, [&](std::size_t i) {
+    const float r = stored_channel(stored, i, 0), g = stored_channel(stored, i, 1), b = stored_channel(stored, i, 2);
     // Grey stays exact (the weights' float sum is not exactly 1).
     map.pixels[i] = r == g && g == b ? r : fur::rec709_luminance(r, g, b);
-  }
+  });
   return map;
 }
 

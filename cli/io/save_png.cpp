@@ -2,12 +2,17 @@
 
 #include <gegl.h>
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <system_error>
-#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "file_checks.hpp"
 #include "gegl_session.hpp"
@@ -21,6 +26,56 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The sample storing `v` (in [0,1]): sRGB-encoded or not, rounded to the
+// nearest of the 2^bits - 1 steps.
+template <typename Sample>
+Sample quantised(float v, bool srgb) {
+  constexpr float top = std::numeric_limits<Sample>::max();
+  return static_cast<Sample>(std::lround((srgb ? linear_to_srgb(v) : v) * top));
+}
+
+// quantised<std::uint8_t>(v, true) without a power. The codes rise with v
+// and step up at 255 linear values (found once, by bisecting the floats of
+// [0,1], whose bits order as they do), no two of them closer than 1/4096
+// (the closest are 1/255/12.92 apart, at the curve's linear foot). So in
+// each of 4096 equal bins of [0,1] the code is the one at the bin's start,
+// plus one past the step the bin may hold: the same codes as the power.
+class Srgb8Quantiser {
+ public:
+  static constexpr int kBins = 4096;
+  Srgb8Quantiser() {
+    std::array<float, 256> steps;
+    for (int code = 1; code <= 255; ++code) steps[code - 1] = first_with_code(code);
+    steps[255] = 2.0f;  // past every bin
+    int code = 0;
+    for (int bin = 0; bin <= kBins; ++bin) {
+      const float start = static_cast<float>(bin) / kBins;
+      while (steps[code] <= start) ++code;
+      bins_[bin] = {static_cast<std::uint8_t>(code), steps[code]};
+    }
+  }
+  std::uint8_t operator()(float v) const {  // v in [0,1]
+    const Bin& bin = bins_[static_cast<int>(v * kBins)];
+    return static_cast<std::uint8_t>(bin.code + (v >= bin.next_step));
+  }
+
+ private:
+  static float first_with_code(int code) {
+    std::uint32_t lo = 0, hi = std::bit_cast<std::uint32_t>(1.0f);  // 1 has code 255
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      if (quantised<std::uint8_t>(std::bit_cast<float>(mid), true) >= code) hi = mid;
+      else lo = mid + 1;
+    }
+    return std::bit_cast<float>(lo);
+  }
+  struct Bin {
+    std::uint8_t code;  // at the bin's start
+    float next_step;    // where the code next steps up (past the bin when it does not within it)
+  };
+  std::array<Bin, kBins + 1> bins_;  // the last one holds v = 1 alone
+};
+
 // The integers a PNG stores: colour sRGB-encoded or raw, alpha linear, each
 // clamped to [0,1] and rounded to the nearest of the 2^bits - 1 steps. We
 // quantise here rather than let babl convert floats: babl picks among
@@ -28,15 +83,17 @@ namespace fs = std::filesystem;
 // its pick in a cache, so the stored value would depend on the machine and on
 // earlier runs.
 template <typename Sample>
-std::vector<Sample> png_samples(const fur::Image& image, Encoding encoding) {
-  constexpr float top = std::numeric_limits<Sample>::max();
-  std::vector<Sample> samples(image.pixels.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const bool is_alpha = image.channels == 4 && i % 4 == 3;
-    float v = io::clamp01(image.pixels[i]);
-    if (encoding == Encoding::srgb && !is_alpha) v = linear_to_srgb(v);
-    samples[i] = static_cast<Sample>(std::lround(v * top));
-  }
+BulkVector<Sample> png_samples(const fur::Image& image, Encoding encoding) {
+  BulkVector<Sample> samples(image.pixels.size());
+  static const Srgb8Quantiser srgb8;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size()), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      const bool srgb = encoding == Encoding::srgb && !(image.channels == 4 && i % 4 == 3);  // alpha is linear
+      const float v = io::clamp01(image.pixels[i]);
+      if constexpr (sizeof(Sample) == 1) samples[i] = srgb ? srgb8(v) : quantised<Sample>(v, false);
+      else samples[i] = quantised<Sample>(v, srgb);
+    }
+  });
   return samples;
 }
 
@@ -49,7 +106,7 @@ std::string png_samples_format(int channels, int bits) {
 
 template <typename Sample>
 void write_png_with_gegl(const fs::path& temp, const fs::path& target,
-                         std::vector<Sample> samples, const fur::Image& image) {
+                         BulkVector<Sample> samples, const fur::Image& image) {
   constexpr int bits = 8 * sizeof(Sample);
   const io::GeglFileLock lock;
   io::LogCapture capture;

@@ -6,6 +6,9 @@
 #include <limits>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "file_checks.hpp"
 #include "gegl_session.hpp"
 #include "log_capture.hpp"
@@ -106,6 +109,26 @@ bool is_plain_grey_or_rgb(const Babl* format) {
   return model == grey || model == grey + "A" || model == rgb || model == rgb + "A";
 }
 
+// code / top, the value of an integer sample: for 8 and 16 bits from a table
+// of every code (the same floats as the division, several times faster).
+template <typename Sample>
+class SampleScale {
+ public:
+  static constexpr double top = std::numeric_limits<Sample>::max();
+  SampleScale() {
+    if constexpr (sizeof(Sample) <= 2)
+      for (std::size_t code = 0; code <= static_cast<std::size_t>(top); ++code) table_.push_back(divide(code));
+  }
+  float operator()(Sample code) const {
+    if constexpr (sizeof(Sample) <= 2) return table_[code];
+    else return divide(code);
+  }
+
+ private:
+  static float divide(double code) { return static_cast<float>(code / top); }
+  std::vector<float> table_;
+};
+
 // Integer samples exactly as the loader stores them (babl copies, not
 // converts), scaled here to [0,1] and laid out as StoredPixels holds them.
 // babl's own integer-to-float conversion of 8-bit RGBA builds a lookup table
@@ -114,18 +137,21 @@ bool is_plain_grey_or_rgb(const Babl* format) {
 template <typename Sample>
 void read_as_stored(GeglBuffer* buffer, const Babl* format, StoredPixels& stored) {
   const int components = babl_format_get_n_components(format);
-  std::vector<Sample> samples(stored.pixel_count() * components);
+  BulkVector<Sample> samples(stored.pixel_count() * components);
   gegl_buffer_get(buffer, gegl_buffer_get_extent(buffer), 1.0, format, samples.data(),
                   GEGL_AUTO_ROWSTRIDE, GEGL_ABYSS_NONE);
-  const double top = std::numeric_limits<Sample>::max();
+  const SampleScale<Sample> scale;
+  if constexpr (sizeof(Sample) <= 2) stored.layout.code_top = static_cast<unsigned>(scale.top);
   const int stride = stored.stride();
   const int colours = stride - 1;  // the stored layout's last channel is alpha
-  for (std::size_t i = 0; i < stored.pixel_count(); ++i) {
-    const Sample* in = &samples[i * components];
-    float* out = &stored.values[i * stride];
-    for (int c = 0; c < colours; ++c) out[c] = static_cast<float>(in[c] / top);
-    out[colours] = stored.layout.alpha ? static_cast<float>(in[colours] / top) : 1.0f;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stored.pixel_count()), [&](const auto& pixels) {
+    for (std::size_t i = pixels.begin(); i < pixels.end(); ++i) {
+      const Sample* in = &samples[i * components];
+      float* out = &stored.values[i * stride];
+      for (int c = 0; c < colours; ++c) out[c] = scale(in[c]);
+      out[colours] = stored.layout.alpha ? scale(in[colours]) : 1.0f;
+    }
+  });
 }
 
 void read_values(GeglBuffer* buffer, StoredPixels& stored) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "file_format.hpp"
+#include "fur/image.hpp"
 
 namespace fur::cli::io {
 
@@ -22,6 +23,9 @@ struct StoredLayout {
   bool integer = false;  // u8/u16/u32: sRGB-encoded by our rule
   std::string type;      // babl's type name: "u8", "half", ...
   const Babl* read_format = nullptr;
+  // The largest code of 8- and 16-bit samples read as stored (255, 65535): a
+  // value is then exactly code / code_top. 0 for values babl converted.
+  unsigned code_top = 0;
 };
 
 // A file's pixels as stored: grey files as (Y, A) pairs, others as (R, G, B, A),
@@ -31,7 +35,7 @@ struct StoredPixels {
   int height = 0;
   FileFormat format = FileFormat::png;
   StoredLayout layout;
-  std::vector<float> values;
+  PixelBuffer values;
 
   int stride() const { return layout.grey ? 2 : 4; }
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }

@@ -3,18 +3,24 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 #include "file_checks.hpp"
 
 namespace fur::cli::io {
 namespace fs = std::filesystem;
 
+// In one read of the size the file has (a byte at a time, a 72 MB file took
+// 0.7 s): a file that changes meanwhile reads as far as it goes.
 Bytes read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) cannot_read(file, std::strerror(errno));
-  Bytes bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::streamoff size = in.tellg();
+  if (size < 0) cannot_read(file, "reading failed");
+  Bytes bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), size);
   if (in.bad()) cannot_read(file, "reading failed");
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
   return bytes;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "file_format.hpp"
+#include "fur/bulk_memory.hpp"
 
 namespace fur::cli::io {
 
@@ -30,7 +31,7 @@ std::optional<StructureCheck> check_structure(FileFormat format,
                                               const std::filesystem::path& file);
 
 // The checks of each format, on the whole file's bytes.
-using Bytes = std::vector<unsigned char>;
+using Bytes = BulkVector<unsigned char>;
 StructureCheck check_png(const Bytes& bytes);
 StructureCheck check_jpeg(const Bytes& bytes);
 StructureCheck check_pnm(const Bytes& bytes);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "image_io.hpp"
 #include "io_expectations.hpp"
@@ -30,6 +31,31 @@ TEST_F(SaveImage, PngSrgbRoundTrips8And16Bit) {
   const cli::LoadedImage loaded16 = cli::load_image(png16);
   EXPECT_TRUE(all_within(loaded16.color, original, 1e-4f));
   EXPECT_EQ(loaded16.description, "37x23 16-bit RGB PNG");
+}
+
+// An 8-bit sRGB file holds lround(255 linear_to_srgb(v)) for every v, the
+// values just either side of each step between two codes included (save_png
+// finds the codes from a table of the steps, not from the curve).
+TEST_F(SaveImage, Png8BitSrgbHoldsTheNearestCodeOfEveryValue) {
+  std::vector<float> values;
+  for (int i = 0; i <= 4096; ++i) values.push_back(i / 4096.0f);
+  for (int code = 1; code <= 255; ++code) {
+    float v = cli::srgb_to_linear((code - 0.5f) / 255.0f);
+    for (int ulp = 0; ulp < 8; ++ulp) v = std::nextafter(v, 0.0f);
+    for (int ulp = 0; ulp < 16; ++ulp, v = std::nextafter(v, 1.0f)) values.push_back(v);
+  }
+  fur::Image grey(static_cast<int>(values.size()), 1, 3);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (int c = 0; c < 3; ++c) grey.pixels[3 * i + c] = values[i];
+  const fs::path file = scratch.file("steps.png");
+  cli::save_png(file, grey, Encoding::srgb);
+  const fur::Image stored = cli::load_map(file);  // grey: the stored code / 255
+  int wrong = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const long expected = std::lround(cli::linear_to_srgb(values[i]) * 255.0f);
+    wrong += std::lround(stored.pixels[i] * 255.0f) != expected;
+  }
+  EXPECT_EQ(wrong, 0) << "of " << values.size() << " values";
 }
 
 TEST_F(SaveImage, PngKeepsAlphaLinear) {

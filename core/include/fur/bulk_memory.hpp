@@ -3,7 +3,9 @@
 // for in 2 MiB pages where the system offers them (Linux transparent huge
 // pages): first touching a 48 MB plane in 4 KiB pages cost 120 ms on the
 // 2-core reference machine, in 2 MiB pages 5 ms, and every stage allocates a
-// few such arrays.
+// few such arrays. Their pages are first touched by all the workers at once:
+// a fresh page is cleared by the system at its first touch, and at 12
+// megapixels the fresh memory of a stage took longer than its own work.
 
 #include <cstddef>
 #include <vector>

@@ -6,17 +6,21 @@
 #include <vector>
 
 #include "common/parallel.hpp"
+#include "fur/bulk_memory.hpp"
 
 namespace fur {
 namespace {
 
+// A flag a pixel, in bulk memory: at 12 megapixels each such plane is 12 MB,
+// which in 4 KiB pages took as long to fault in as the pass over it.
+using Pixels = BulkVector<std::uint8_t>;
+
 // The pixels of `candidate` in regions (4-connected) of at most `largest`
 // mask-weighted area, found by flood fill.
-std::vector<std::uint8_t> small_regions(const std::vector<std::uint8_t>& candidate, const Image& mask,
-                                        double largest) {
+Pixels small_regions(const Pixels& candidate, const Image& mask, double largest) {
   const int w = mask.width, h = mask.height;
-  std::vector<std::uint8_t> keep(candidate.size(), 0), seen(candidate.size(), 0);
-  std::vector<std::size_t> region, stack;
+  Pixels keep(candidate.size(), 0), seen(candidate.size(), 0);
+  BulkVector<std::size_t> region, stack;
   for (std::size_t start = 0; start < candidate.size(); ++start) {
     if (!candidate[start] || seen[start]) continue;
     region.clear();
@@ -54,8 +58,8 @@ void line_distance(const std::uint8_t* set, std::size_t stride, int n, int cap, 
 }
 
 // Grows the set by `margin` pixels in every direction (a square), rows then columns.
-std::vector<std::uint8_t> grow(const std::vector<std::uint8_t>& set, int w, int h, int margin) {
-  std::vector<std::uint8_t> rows(set.size()), out(set.size());
+Pixels grow(const Pixels& set, int w, int h, int margin) {
+  Pixels rows(set.size()), out(set.size());
   for_each_row(h, [&](int y) {
     std::vector<int> d;
     line_distance(&set[std::size_t(y) * w], 1, w, margin + 1, d);
@@ -75,7 +79,7 @@ Image find_bright_spots(const Image& excess, const Image& luminance, const Image
                         float highlight_start, int margin) {
   const std::size_t n = mask.pixel_count();
   double object_area = 0.0;
-  std::vector<std::uint8_t> far_brighter(n, 0), highlight(n, 0);
+  Pixels far_brighter(n, 0), highlight(n, 0);
   const float log_brighter = std::log(kBrighter);
   for (std::size_t i = 0; i < n; ++i) {
     if (!(mask.pixels[i] > 0.0f)) continue;
@@ -83,7 +87,7 @@ Image find_bright_spots(const Image& excess, const Image& luminance, const Image
     far_brighter[i] = excess.pixels[i] >= log_brighter;
     highlight[i] = luminance.pixels[i] > highlight_start;
   }
-  std::vector<std::uint8_t> spots = small_regions(far_brighter, mask, kLargestShare * object_area);
+  Pixels spots = small_regions(far_brighter, mask, kLargestShare * object_area);
   for (std::size_t i = 0; i < n; ++i) spots[i] |= highlight[i];
   if (margin > 0) spots = grow(spots, mask.width, mask.height, margin);
   Image out(mask.width, mask.height, 1);

@@ -118,14 +118,14 @@ Reflectance object_reflectance(const Image& photo, const Image& raw_mask, const 
   // filled from the inside too, the more the less they cover.
   Image known = weights_without(mask, &split.spots);
   for (float& w : known.pixels) w = std::clamp(2.0f * w - 1.0f, 0.0f, 1.0f);
-  return {push_pull_fill(reflectance, known), split.spots};
+  return {push_pull_fill(std::move(reflectance), std::move(known)), split.spots};
 }
 
 Image without_bright_spots(const Image& image, const Image& bright_spots) {
   if (max_value(bright_spots) <= 0.0f) return image;
   Image known = bright_spots;
   for (float& w : known.pixels) w = 1.0f - w;
-  return push_pull_fill(image, known);
+  return push_pull_fill(image, std::move(known));
 }
 
 }  // namespace fur

@@ -57,13 +57,15 @@ void fill_from(Level& fine, const Image& coarse) {
 
 }  // namespace
 
-Image push_pull_fill(const Image& image, const Image& weights) {
+// The image and the weights by value: the finest level is filled in place
+// (at 12 megapixels a copy of each is 200 MB of fresh memory).
+Image push_pull_fill(Image image, Image weights) {
+  for (float& w : weights.pixels) w = std::clamp(w, 0.0f, 1.0f);
   std::vector<Level> pyramid;
-  pyramid.push_back({image, weights});
-  for (float& w : pyramid[0].weight.pixels) w = std::clamp(w, 0.0f, 1.0f);
+  pyramid.push_back({std::move(image), std::move(weights)});
   while (pyramid.back().color.width > 1 || pyramid.back().color.height > 1)
     pyramid.push_back(half(pyramid.back()));
-  if (!(pyramid.back().weight.pixels[0] > 0.0f)) return image;  // nothing known anywhere
+  if (!(pyramid.back().weight.pixels[0] > 0.0f)) return std::move(pyramid[0].color);  // nothing known anywhere
   for (std::size_t l = pyramid.size() - 1; l-- > 0;) fill_from(pyramid[l], pyramid[l + 1].color);
   return std::move(pyramid[0].color);
 }

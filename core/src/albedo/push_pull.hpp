@@ -12,6 +12,6 @@ namespace fur {
 // the smooth interpolation of its surroundings: a pixel of weight w keeps w of
 // its own value. `weights`: 1 channel, same size, in [0, 1] (0 unknown). An
 // image without any weight is returned as it is.
-Image push_pull_fill(const Image& image, const Image& weights);
+Image push_pull_fill(Image image, Image weights);
 
 }  // namespace fur

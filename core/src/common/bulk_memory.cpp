@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <new>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "fur/bulk_memory.hpp"
 
 #if defined(__linux__)
@@ -26,6 +29,14 @@ void* allocate_bulk_memory(std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   madvise(memory, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
 #endif
+  // The first touch of each page is what costs (the system clears it): done
+  // here by all the workers, rather than page after page by the one thread
+  // that fills the buffer. Isolated, so that a worker waiting for the others
+  // does not take up unrelated work of an enclosing loop meanwhile.
+  char* pages = static_cast<char*>(memory);
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(std::size_t(0), rounded / kHugePage, [&](std::size_t page) { pages[page * kHugePage] = 0; });
+  });
   return memory;
 }
 
