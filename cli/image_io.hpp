@@ -77,8 +77,8 @@ void save_exr(const std::filesystem::path& file, const fur::Image& image);
 // Reads back what save_exr writes (channels Y, RGB or RGBA, as floats).
 fur::Image read_exr(const std::filesystem::path& file);
 
-// An HDR photo tone-mapped into [0, 1] (linear light) for a background,
-// with GEGL's Reinhard 2005 operator.
+// An HDR photo tone-mapped into [0, 1] (linear light) for a background, by
+// the global operator of Reinhard and Devlin 2005 (io/tone_map.cpp).
 fur::Image tone_map(const fur::Image& hdr);
 
 // The sRGB transfer curve (IEC 61966-2-1), the one the files use: the

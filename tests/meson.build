@@ -50,7 +50,7 @@ if get_option('cli')
     include_directories : include_directories('cli'), dependencies : [image_io_dep])
 
   test('image_io', executable('test_image_io',
-      files('cli/test_load_formats.cpp', 'cli/test_load_errors.cpp', 'cli/test_save.cpp',
+      files('cli/test_load_formats.cpp', 'cli/test_load_errors.cpp', 'cli/test_save.cpp', 'cli/test_tone_map.cpp',
         'cli/io_test_images.cpp', 'cli/io_expectations.cpp', 'cli/gegl_environment.cpp'),
       dependencies : [sample_files_dep, gtest_dep]),
     suite : 'cli', protocol : 'gtest', timeout : 300)

@@ -12,7 +12,7 @@ ExportedLayer read_exported_layer(const std::filesystem::path& file) {
   layer.channels = stored.stride();
   layer.has_alpha = stored.layout.alpha;
   layer.type = stored.layout.type;
-  layer.values = stored.values;
+  layer.values.assign(stored.values.begin(), stored.values.end());
   return layer;
 }
 
