@@ -148,6 +148,45 @@ TEST(StrandShading, ALightChosenByManyStrataCountsWithAllTheirWeights) {
   }
 }
 
+// Every other point of a strand is shaded, and the tip; each point between
+// takes the mean of its neighbours. A strand of under 4 segments is shaded
+// at every point: on a bent one, no point's light is its neighbours' mean.
+TEST(StrandShading, PointsBetweenShadedOnesTakeTheirNeighboursMean) {
+  const DepthField field = flat_field(48);
+  // Quarter arcs, from rising to lying flat: the tangent, and so the light, turns along them.
+  const auto arc = [](int segments) {
+    std::vector<glm::vec3> path;
+    for (int j = 0; j <= segments; ++j) {
+      const float angle = 1.5708f * j / segments;
+      path.emplace_back(8 + 24 * (1 - std::cos(angle)), 24, 2 + 24 * std::sin(angle));
+    }
+    return path;
+  };
+  const Strands long_one = strands_from({arc(9)}, 1.0f, 0.8f);
+  const Strands short_one = strands_from({arc(3)}, 1.0f, 0.8f);
+  const LightSet lights = light_from({0.3f, 0.8f, 0.6f});
+  Settings settings;
+  const auto shade = [&](const Strands& strands) {
+    const FurShadows shadows(strands, field, lights.lights, settings.light.shadowmap_resolution,
+                             settings.light.deep_shadows);
+    return shade_strand_points({field, strands, lights}, settings, shadows, {});
+  };
+  const BulkVector<glm::vec3> radiance = shade(long_one);
+  ASSERT_EQ(long_one.segments, 9);
+  for (int j = 0; j <= 9; ++j) {
+    const std::size_t i = long_one.path_index(0, j);
+    ASSERT_GT(radiance[i].g, 0.01f) << "point " << j;
+    if (j % 2 == 1 && j < 9) EXPECT_EQ(radiance[i], 0.5f * (radiance[i - 1] + radiance[i + 1])) << "point " << j;
+  }
+  const BulkVector<glm::vec3> short_radiance = shade(short_one);
+  ASSERT_EQ(short_one.segments, 3);
+  for (int j = 1; j < 3; ++j) {
+    const std::size_t i = short_one.path_index(0, j);
+    EXPECT_GT(glm::length(short_radiance[i] - 0.5f * (short_radiance[i - 1] + short_radiance[i + 1])), 1e-4f)
+        << "point " << j;
+  }
+}
+
 TEST(RenderFur, SameLayerWithOneAndTwoThreads) {
   DepthField field = flat_field(48);
   GrowSettings grow;

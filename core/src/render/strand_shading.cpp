@@ -60,6 +60,22 @@ StrandLook strand_look(std::size_t strand, const glm::vec3& base, const Settings
   return {glm::clamp(base * brightness * tint, glm::vec3(0.0f), glm::vec3(1.0f)), roughness, random.uniform()};
 }
 
+// Which points of a strand are shaded: every other one from the root, and
+// the tip; the points between take the mean of their two neighbours. The
+// light along a strand changes smoothly (its tangent turns slowly, its
+// shadows deepen toward the root), so a strand of the default 16 segments
+// shaded at 9 points looks the same as at 17, for half the lookups and
+// evaluations. Short strands (under 4 segments) are shaded at every point.
+constexpr int kFewestSegmentsToSkip = 4;
+
+bool is_shaded(int j, int segments) { return segments < kFewestSegmentsToSkip || j % 2 == 0 || j == segments; }
+
+int shaded_points(int segments) {
+  int count = 0;
+  for (int j = 0; j <= segments; ++j) count += is_shaded(j, segments);
+  return count;
+}
+
 // Strands are shaded a batch at a time in three passes: every point of the
 // batch chooses its lights, the shadow maps are read light by light, and then
 // the points are shaded. Point by point, each lookup went to another of the
@@ -126,6 +142,7 @@ void choose_lights(const RenderScene& scene, const Settings& settings, const Lig
   for (const std::size_t strand : batch_strands) {
     Random random(strand, 3, settings.grow.seed);
     for (int j = 0; j <= strands.segments; ++j) {
+      if (!is_shaded(j, strands.segments)) continue;
       const auto point = static_cast<std::uint32_t>(batch.positions.size());
       batch.positions.emplace_back(strands.path_point(strand, j));
       batch.point_begin.push_back(static_cast<std::uint32_t>(batch.choices.size()));
@@ -161,14 +178,16 @@ void look_up_shadows(const FurShadows& shadows, std::size_t lights, BatchScratch
     }
 }
 
-// Pass 3: one strand's points, from their chosen lights and transmittances;
-// `point` is the strand's first point in the batch.
+// Pass 3: one strand's shaded points, from their chosen lights and
+// transmittances (`point` is the strand's first point in the batch), and
+// the points between them.
 void shade_strand(const RenderScene& scene, const Settings& settings, const HairModel& model,
                   const BatchScratch& batch, std::size_t point, std::size_t strand,
                   BulkVector<glm::vec3>& radiance) {
   const Strands& strands = scene.strands;
   const StrandLook look = strand_look(strand, root_color(scene, settings.shade, strands.root(strand)), settings);
-  for (int j = 0; j <= strands.segments; ++j, ++point) {
+  for (int j = 0; j <= strands.segments; ++j) {
+    if (!is_shaded(j, strands.segments)) continue;
     const std::size_t i = strands.path_index(strand, j);
     const glm::vec3 along = glm::vec3(strands.points[i + 1]) - glm::vec3(strands.points[i - 1]);
     const float length = glm::length(along);
@@ -199,7 +218,13 @@ void shade_strand(const RenderScene& scene, const Settings& settings, const Hair
       for (std::size_t k = 0; k < count; ++k) sum += weights[k] * scales[k];
     }
     radiance[i] = sum;
+    ++point;
   }
+  for (int j = 1; j < strands.segments; ++j)
+    if (!is_shaded(j, strands.segments)) {
+      const std::size_t i = strands.path_index(strand, j);
+      radiance[i] = 0.5f * (radiance[i - 1] + radiance[i + 1]);
+    }
 }
 
 void shade_batch(const RenderScene& scene, const Settings& settings, const HairModel& model,
@@ -207,7 +232,7 @@ void shade_batch(const RenderScene& scene, const Settings& settings, const HairM
                  BatchScratch& batch, BulkVector<glm::vec3>& radiance) {
   choose_lights(scene, settings, sampler, batch_strands, batch);
   look_up_shadows(shadows, scene.lights.lights.size(), batch);
-  const std::size_t points = scene.strands.segments + 1;
+  const std::size_t points = shaded_points(scene.strands.segments);
   for (std::size_t s = 0; s < batch_strands.size(); ++s)
     shade_strand(scene, settings, model, batch, s * points, batch_strands[s], radiance);
 }
@@ -222,7 +247,7 @@ BulkVector<glm::vec3> shade_strand_points(const RenderScene& scene, const Settin
   const LightSampler sampler(scene.lights, settings.render.light_samples);
   const std::size_t count = strands.strand_count(), chunk = 65536;
   const std::vector<std::uint32_t> order = strands_by_square(strands);
-  const std::size_t lookups_a_strand = std::size_t(strands.segments + 1) * std::max(sampler.samples(), 1);
+  const std::size_t lookups_a_strand = std::size_t(shaded_points(strands.segments)) * std::max(sampler.samples(), 1);
   const std::size_t batch = std::max<std::size_t>(1, kBatchLookups / lookups_a_strand);
   tbb::enumerable_thread_specific<BatchScratch> scratch;
   progress.report(kStage, 0.0);  // the stage starts now, not after its first chunk
