@@ -176,6 +176,8 @@ StoredPixels read_stored(const fs::path& file) {
   StoredPixels stored;
   stored.format = detect_format(file);
   if (stored.format == FileFormat::rgbe) return read_radiance(file);  // why: radiance.hpp
+  if (stored.format == FileFormat::exr)
+    if (std::optional<StoredPixels> read = read_openexr(file)) return std::move(*read);
   require_sound_structure(stored.format, file);
 
   NodePtr graph(gegl_node_new());

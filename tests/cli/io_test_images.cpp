@@ -1,5 +1,7 @@
 #include "io_test_images.hpp"
 
+#include <ImfRgbaFile.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -119,6 +121,15 @@ std::string radiance_rle(int width, int height, const std::vector<Rgbe>& pixels,
     }
   }
   return file;
+}
+
+void write_luminance_chroma_exr(const fs::path& file, const fur::Image& image) {
+  std::vector<Imf::Rgba> pixels;
+  for (std::size_t i = 0; i < image.pixel_count(); ++i)
+    pixels.emplace_back(image.pixels[3 * i], image.pixels[3 * i + 1], image.pixels[3 * i + 2], 1.0f);
+  Imf::RgbaOutputFile out(file.c_str(), image.width, image.height, Imf::WRITE_YC);
+  out.setFrameBuffer(pixels.data(), 1, image.width);
+  out.writePixels(image.height);
 }
 
 void write_text(const fs::path& file, const std::string& bytes) {

@@ -54,6 +54,10 @@ float rgbe_value(const Rgbe& pixel, int channel);
 std::string radiance_rle(int width, int height, const std::vector<Rgbe>& pixels,
                          bool bottom_up = false);
 
+// `image` (RGB) as an OpenEXR file of luminance and chroma channels (Y, RY,
+// BY, the chroma at half resolution), as OpenEXR's RGBA interface writes it.
+void write_luminance_chroma_exr(const std::filesystem::path& file, const fur::Image& image);
+
 // Writes `bytes` as the whole of `file`.
 void write_text(const std::filesystem::path& file, const std::string& bytes);
 

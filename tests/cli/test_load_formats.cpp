@@ -125,6 +125,41 @@ TEST_F(LoadImage, NonFiniteFloatPixelsAreReplacedAndCounted) {
   EXPECT_EQ(loaded.color.at(0, 0, 1), 0.25f);
 }
 
+// An OpenEXR photo of plain float channels is read by OpenEXR itself: the
+// values exactly as stored, beyond [0, 1] and negative too, alpha apart.
+TEST_F(LoadImage, PlainOpenExrGivesItsValuesExactly) {
+  const fs::path file = scratch.file("plain.exr");
+  fur::Image image(5, 4, 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = 0.37f * static_cast<float>(i) - 3.0f;
+  cli::save_exr(file, image);
+  const cli::LoadedImage loaded = cli::load_image(file);
+  EXPECT_EQ(loaded.description, "5x4 32-bit float RGBA OpenEXR");
+  ASSERT_EQ(loaded.alpha.pixel_count(), image.pixel_count());
+  for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(loaded.color.pixels[3 * i + c], image.pixels[4 * i + c]);
+    EXPECT_EQ(loaded.alpha.pixels[i], image.pixels[4 * i + 3]);
+  }
+  fur::Image grey(3, 2, 1);
+  grey.pixels = {0.5f, 2.0f, 0.0f, 9.0f, 0.125f, 1.0f};
+  cli::save_exr(file, grey);
+  const cli::LoadedImage loaded_grey = cli::load_image(file);
+  EXPECT_EQ(loaded_grey.description, "3x2 32-bit float grey OpenEXR");
+  EXPECT_TRUE(loaded_grey.alpha.empty());
+  for (std::size_t i = 0; i < grey.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(loaded_grey.color.pixels[3 * i + c], grey.pixels[i]);
+}
+
+// Luminance and chroma channels (Y, RY, BY) become colour, not just the grey
+// of Y, and without GEGL's exr-load (it corrupted memory on such a file).
+TEST_F(LoadImage, LuminanceChromaOpenExrKeepsItsColour) {
+  const fs::path file = scratch.file("chroma.exr");
+  write_luminance_chroma_exr(file, solid(8, 6, {0.8f, 0.3f, 0.1f}));
+  const cli::LoadedImage loaded = cli::load_image(file);
+  EXPECT_NEAR(loaded.color.at(3, 3, 0), 0.8f, 0.05f);
+  EXPECT_NEAR(loaded.color.at(3, 3, 1), 0.3f, 0.05f);
+  EXPECT_NEAR(loaded.color.at(3, 3, 2), 0.1f, 0.05f);
+}
+
 TEST_F(LoadImage, DescriptionNamesSizeDepthAndFormat) {
   const fs::path png = scratch.file("a.png");
   const fs::path exr = scratch.file("b.exr");
