@@ -1,15 +1,18 @@
 #pragma once
-// Image files in and out for the command-line tool. Reading goes through
-// GEGL's loaders (PNG, JPEG, TIFF, OpenEXR, Radiance HDR, PNM), the format
-// found from the file's content; writing through GEGL (PNG) and OpenEXR.
-// GEGL and babl stay inside cli/io/: callers see only fur::Image.
+// Image files in and out for the command-line tool, the format found from
+// the file's content. PNG goes through libpng, OpenEXR through the OpenEXR
+// library (GEGL's loader only for files of other channels), Radiance HDR
+// through our own decoder (io/radiance.hpp), JPEG, TIFF and PNM through
+// GEGL's loaders; GEGL starts only when a file needs it. GEGL, babl and the
+// libraries stay inside cli/io/: callers see only fur::Image.
 //
 // Colour rule for reading: integer files (8, 16 bit) hold sRGB-encoded values
 // and are decoded to linear light; float and half files (EXR, HDR, float TIFF)
 // are taken as linear already. This ignores how a loader labels its buffer.
 //
 // The file functions throw fur::Error with a message for the user that names
-// the file; used without a live GeglSession they throw std::logic_error.
+// the file; used on a file for GEGL without a live GeglSession they throw
+// std::logic_error.
 
 #include <cstddef>
 #include <filesystem>
@@ -21,8 +24,9 @@
 namespace fur::cli {
 
 // GEGL for the life of the process: make one in main (and one per test
-// program) before any other call here. Nested sessions are allowed; only the
-// outermost one starts and stops GEGL, because GEGL cannot be started twice.
+// program) before any other call here. GEGL is started the first time a file
+// needs it and stopped with the outermost session (nested sessions are
+// allowed), because GEGL cannot be started twice.
 class GeglSession {
  public:
   GeglSession();

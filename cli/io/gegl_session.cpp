@@ -10,14 +10,16 @@ namespace {
 
 std::mutex session_mutex;
 int session_depth = 0;
+bool gegl_started = false;
 
 std::mutex file_mutex;
 
-}  // namespace
-
-GeglSession::GeglSession() {
-  std::lock_guard lock(session_mutex);
-  if (session_depth++ > 0) return;
+// Starts GEGL the first time a file needs it (with session_mutex held): a
+// job whose files GEGL does not read or write never pays for its start, which
+// loads every one of its modules (0.35 s).
+void start_gegl() {
+  if (gegl_started) return;
+  gegl_started = true;
   // babl keeps the conversions it has timed in a cache file and, at the next
   // start, rebuilds every one listed there before anything else: once it
   // holds "R'G'B'A u8 -> R'G'B'A float" (which reading an 8-bit RGBA file
@@ -34,10 +36,18 @@ GeglSession::GeglSession() {
                "use-opencl", FALSE, nullptr);
 }
 
+}  // namespace
+
+GeglSession::GeglSession() {
+  std::lock_guard lock(session_mutex);
+  ++session_depth;
+}
+
 GeglSession::~GeglSession() {
   std::lock_guard lock(session_mutex);
-  if (--session_depth > 0) return;
+  if (--session_depth > 0 || !gegl_started) return;
   gegl_exit();
+  gegl_started = false;
 }
 
 namespace io {
@@ -46,6 +56,7 @@ GeglFileLock::GeglFileLock() : lock_(file_mutex) {
   std::lock_guard lock(session_mutex);
   if (session_depth == 0)
     throw std::logic_error("fur::cli image I/O used without a GeglSession");
+  start_gegl();
 }
 
 }  // namespace io

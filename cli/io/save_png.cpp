@@ -1,6 +1,4 @@
-// save_png, through GEGL's png-save.
-
-#include <gegl.h>
+// save_png, through libpng (io/png_file.cpp).
 
 #include <algorithm>
 #include <array>
@@ -15,9 +13,8 @@
 #include <tbb/parallel_for.h>
 
 #include "file_checks.hpp"
-#include "gegl_session.hpp"
 #include "image_io.hpp"
-#include "log_capture.hpp"
+#include "png_file.hpp"
 #include "fur/atomic_file.hpp"
 #include "unit_range.hpp"
 
@@ -97,33 +94,14 @@ BulkVector<Sample> png_samples(const fur::Image& image, Encoding encoding) {
   return samples;
 }
 
-// babl formats for samples that are already what the file stores: the ones
-// png-save writes, so its conversion is a copy.
-std::string png_samples_format(int channels, int bits) {
-  const char* model = channels == 1 ? "Y'" : channels == 3 ? "R'G'B'" : "R'G'B'A";
-  return std::string(model) + (bits == 16 ? " u16" : " u8");
-}
-
 template <typename Sample>
-void write_png_with_gegl(const fs::path& temp, const fs::path& target,
-                         BulkVector<Sample> samples, const fur::Image& image) {
-  constexpr int bits = 8 * sizeof(Sample);
-  const io::GeglFileLock lock;
-  io::LogCapture capture;
-  const GeglRectangle extent{0, 0, image.width, image.height};
-  io::BufferPtr buffer(gegl_buffer_linear_new_from_data(
-      samples.data(), babl_format(png_samples_format(image.channels, bits).c_str()), &extent,
-      GEGL_AUTO_ROWSTRIDE, nullptr, nullptr));
-  io::NodePtr graph(gegl_node_new());
-  GeglNode* source = gegl_node_new_child(graph.get(), "operation", "gegl:buffer-source",
-                                         "buffer", buffer.get(), nullptr);
-  GeglNode* saver = gegl_node_new_child(graph.get(), "operation", "gegl:png-save", "path",
-                                        temp.c_str(), "bitdepth", bits, nullptr);
-  gegl_node_link(source, saver);
-  gegl_node_process(saver);
-  if (auto problem = capture.first_problem()) io::cannot_write(target, *problem);
+void write_samples(const fs::path& temp, const fs::path& target, const BulkVector<Sample>& samples,
+                   const fur::Image& image) {
+  io::write_png(temp, target,
+                {.samples = reinterpret_cast<const unsigned char*>(samples.data()), .width = image.width,
+                 .height = image.height, .channels = image.channels, .bits = 8 * sizeof(Sample)});
   std::error_code error;
-  if (fs::file_size(temp, error) == 0 || error) io::cannot_write(target, "GEGL wrote nothing");
+  if (fs::file_size(temp, error) == 0 || error) io::cannot_write(target, "libpng wrote nothing");
 }
 
 }  // namespace
@@ -133,10 +111,8 @@ void save_png(const fs::path& file, const fur::Image& image, Encoding encoding, 
   if (bits != 8 && bits != 16)
     io::cannot_write(file, "PNG bit depth must be 8 or 16, not " + std::to_string(bits));
   AtomicFile temp(file);
-  if (bits == 16)
-    write_png_with_gegl(temp.path(), file, png_samples<std::uint16_t>(image, encoding), image);
-  else
-    write_png_with_gegl(temp.path(), file, png_samples<std::uint8_t>(image, encoding), image);
+  if (bits == 16) write_samples(temp.path(), file, png_samples<std::uint16_t>(image, encoding), image);
+  else write_samples(temp.path(), file, png_samples<std::uint8_t>(image, encoding), image);
   temp.commit();
 }
 

@@ -12,6 +12,7 @@
 #include "file_checks.hpp"
 #include "gegl_session.hpp"
 #include "log_capture.hpp"
+#include "png_file.hpp"
 #include "radiance.hpp"
 #include "structure_check.hpp"
 
@@ -171,15 +172,18 @@ void read_values(GeglBuffer* buffer, StoredPixels& stored) {
 
 StoredPixels read_stored(const fs::path& file) {
   require_readable_file(file);
-  const GeglFileLock lock;
-  LogCapture capture;
   StoredPixels stored;
   stored.format = detect_format(file);
-  if (stored.format == FileFormat::rgbe) return read_radiance(file);  // why: radiance.hpp
+  // Radiance, PNG and plain OpenEXR files by their own code or library,
+  // without starting GEGL (png_file.hpp, radiance.hpp, read_openexr).
+  if (stored.format == FileFormat::rgbe) return read_radiance(file);
   if (stored.format == FileFormat::exr)
     if (std::optional<StoredPixels> read = read_openexr(file)) return std::move(*read);
   require_sound_structure(stored.format, file);
+  if (stored.format == FileFormat::png) return read_png(file);
 
+  const GeglFileLock lock;
+  LogCapture capture;
   NodePtr graph(gegl_node_new());
   GeglNode* load = new_loader(graph.get(), stored.format, file);
   const GeglRectangle extent = checked_extent(load, capture, file);

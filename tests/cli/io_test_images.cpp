@@ -1,6 +1,11 @@
 #include "io_test_images.hpp"
 
 #include <ImfRgbaFile.h>
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
@@ -130,6 +135,44 @@ void write_luminance_chroma_exr(const fs::path& file, const fur::Image& image) {
   Imf::RgbaOutputFile out(file.c_str(), image.width, image.height, Imf::WRITE_YC);
   out.setFrameBuffer(pixels.data(), 1, image.width);
   out.writePixels(image.height);
+}
+
+namespace {
+
+// libpng's calls, with nothing a longjmp on an error could skip.
+bool write_png_rows(png_structp png, png_infop info, std::FILE* file, const RawPng& raw, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_IHDR(png, info, raw.width, raw.height, raw.bits, raw.palette_image ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_GRAY,
+               raw.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (raw.palette_image) {
+    std::vector<png_color> colors;
+    for (std::size_t i = 0; i + 2 < raw.palette.size(); i += 3)
+      colors.push_back({raw.palette[i], raw.palette[i + 1], raw.palette[i + 2]});
+    png_set_PLTE(png, info, colors.data(), static_cast<int>(colors.size()));
+    if (!raw.alpha.empty())
+      png_set_tRNS(png, info, raw.alpha.data(), static_cast<int>(raw.alpha.size()), nullptr);
+  }
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+}  // namespace
+
+void write_raw_png(const fs::path& file, const RawPng& raw) {
+  std::FILE* out = std::fopen(file.c_str(), "wb");
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  std::vector<png_bytep> rows;
+  for (const auto& row : raw.rows) rows.push_back(const_cast<png_bytep>(row.data()));
+  const bool written = write_png_rows(png, info, out, raw, rows.data());
+  png_destroy_write_struct(&png, &info);
+  std::fclose(out);
+  if (!written) throw std::runtime_error("libpng could not write " + file.string());
 }
 
 void write_text(const fs::path& file, const std::string& bytes) {

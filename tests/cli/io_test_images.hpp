@@ -58,6 +58,18 @@ std::string radiance_rle(int width, int height, const std::vector<Rgbe>& pixels,
 // BY, the chroma at half resolution), as OpenEXR's RGBA interface writes it.
 void write_luminance_chroma_exr(const std::filesystem::path& file, const fur::Image& image);
 
+// A PNG of GEGL's less usual kinds, written with libpng: `rows` holds each
+// row's packed samples as PNG stores them (palette indices, or grey of
+// `bits` bits, most significant first); `palette` RGB triples and `alpha`
+// one per entry (tRNS) for a palette image; Adam7-interlaced or not.
+struct RawPng {
+  int width = 0, height = 0, bits = 8;
+  bool palette_image = false, interlaced = false;
+  std::vector<std::vector<unsigned char>> rows;
+  std::vector<unsigned char> palette, alpha;
+};
+void write_raw_png(const std::filesystem::path& file, const RawPng& png);
+
 // Writes `bytes` as the whole of `file`.
 void write_text(const std::filesystem::path& file, const std::string& bytes);
 

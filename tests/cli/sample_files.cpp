@@ -17,17 +17,15 @@
 #include <vector>
 
 #include "image_io.hpp"
+#include "io/gegl_session.hpp"
 
 namespace fur::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct GObjectUnref {
-  void operator()(gpointer object) const { g_object_unref(object); }
-};
-using NodePtr = std::unique_ptr<GeglNode, GObjectUnref>;
-using BufferPtr = std::unique_ptr<GeglBuffer, GObjectUnref>;
+using cli::io::BufferPtr;
+using cli::io::NodePtr;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& why) {
   throw std::runtime_error("write_sample " + file.string() + ": " + why);
@@ -124,6 +122,7 @@ GeglSaver gegl_saver(SampleFormat format) {
 
 void save_with_gegl(const fs::path& file, const std::vector<float>& values, int width,
                     int height, const GeglSaver& saver) {
+  const cli::io::GeglFileLock lock;  // starts GEGL if nothing has yet
   const GeglRectangle extent{0, 0, width, height};
   BufferPtr buffer(gegl_buffer_new(&extent, babl_format(saver.storage_format)));
   gegl_buffer_set(buffer.get(), &extent, 0, babl_format(saver.values_format), values.data(),

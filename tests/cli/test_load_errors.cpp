@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "fur/image.hpp"
@@ -119,6 +121,23 @@ TEST_F(LoadErrors, TruncatedPngIsRefusedAtEveryLength) {
     write_truncated_copy(whole, cut, fraction);
     EXPECT_ERROR_NAMING(cli::load_image(cut), cut);
   }
+}
+
+// Whole in structure, damaged within: the pixel data's CRC and compressed
+// stream no longer hold. libpng's complaint names the file; no crash.
+TEST_F(LoadErrors, PngWithDamagedPixelDataIsRefused) {
+  const fs::path file = scratch.file("damaged.png");
+  write_sample(file, gradient(3), SampleFormat::png8);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t data = bytes.find("IDAT");
+  ASSERT_NE(data, std::string::npos);
+  for (std::size_t i = data + 8; i < data + 40 && i + 12 < bytes.size(); ++i) bytes[i] = static_cast<char>(~bytes[i]);
+  write_text(file, bytes);
+  EXPECT_ERROR_NAMING(cli::load_image(file), file);
 }
 
 // jpg-load would hang on these.

@@ -160,6 +160,40 @@ TEST_F(LoadImage, LuminanceChromaOpenExrKeepsItsColour) {
   EXPECT_NEAR(loaded.color.at(3, 3, 2), 0.1f, 0.05f);
 }
 
+// Palette images (with transparency) and grey of under 8 bits, interlaced or
+// not: libpng expands them to the samples they stand for.
+TEST_F(LoadImage, PalettePngGivesItsColoursAndTransparency) {
+  const fs::path file = scratch.file("palette.png");
+  RawPng raw{.width = 3, .height = 2, .palette_image = true};
+  raw.palette = {255, 0, 0, 0, 128, 0, 20, 40, 255};
+  raw.alpha = {255, 0, 51};
+  raw.rows = {{0, 1, 2}, {2, 1, 0}};
+  write_raw_png(file, raw);
+  const cli::LoadedImage loaded = cli::load_image(file);
+  EXPECT_EQ(loaded.description, "3x2 8-bit RGBA PNG");
+  EXPECT_EQ(loaded.color.at(0, 0, 0), 1.0f);
+  EXPECT_EQ(loaded.color.at(1, 0, 1), cli::srgb_to_linear(128 / 255.0f));
+  EXPECT_EQ(loaded.color.at(2, 0, 2), 1.0f);
+  ASSERT_FALSE(loaded.alpha.empty());
+  EXPECT_EQ(loaded.alpha.at(0, 0), 1.0f);
+  EXPECT_EQ(loaded.alpha.at(1, 1), 0.0f);
+  EXPECT_NEAR(loaded.alpha.at(0, 1), 0.2f, 1e-6f);
+}
+
+TEST_F(LoadImage, OneBitInterlacedGreyPngGivesBlackAndWhite) {
+  const fs::path file = scratch.file("bits.png");
+  RawPng raw{.width = 10, .height = 9, .bits = 1, .interlaced = true};
+  for (int y = 0; y < raw.height; ++y) raw.rows.push_back({static_cast<unsigned char>(y % 2 ? 0xAA : 0x55), 0xC0});
+  write_raw_png(file, raw);
+  const fur::Image map = cli::load_map(file);
+  ASSERT_EQ(map.width, 10);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 10; ++x) {
+      const int bit = x < 8 ? ((y % 2 ? 0xAA : 0x55) >> (7 - x)) & 1 : ((0xC0 >> (15 - x)) & 1);
+      EXPECT_EQ(map.at(x, y), static_cast<float>(bit)) << x << ", " << y;
+    }
+}
+
 TEST_F(LoadImage, DescriptionNamesSizeDepthAndFormat) {
   const fs::path png = scratch.file("a.png");
   const fs::path exr = scratch.file("b.exr");
