@@ -149,10 +149,9 @@ std::optional<StoredPixels> read_openexr(const fs::path& file) {
     Imf::InputFile in(file.c_str());
     const Imf::ChannelList& channels = in.header().channels();
     if (channels.findChannel("RY") || channels.findChannel("BY")) return read_luminance_chroma(file);
-    // R, G, B or Y, then A if there is one; each of one pixel type.
+    // R, G, B or Y, then A if there is one.
     std::vector<std::string> names = channels_in(channels);
-    if (names.size() == 3 && channels.findChannel("A")) names.push_back("A");
-    if (names.size() == 1 && channels.findChannel("A")) names.push_back("A");
+    if (names.size() == 1 && channels.findChannel("A")) names.push_back("A");  // channels_in gives RGB's A
     if (names.empty()) return std::nullopt;
     // Only these channels, all of one float type, none subsampled; others
     // (more layers, integers) are for GEGL's loader.

@@ -6,11 +6,9 @@
 #include <string>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "fur/luminance.hpp"
 #include "image_io.hpp"
+#include "parallel_pixels.hpp"
 #include "stored_pixels.hpp"
 #include "unit_range.hpp"
 
@@ -41,9 +39,7 @@ std::string describe(const StoredPixels& stored) {
 // `body(i)` for every pixel i of `stored`, the pixels shared among the threads.
 template <typename Body>
 void for_each_pixel(const StoredPixels& stored, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stored.pixel_count()), [&](const auto& pixels) {
-    for (std::size_t i = pixels.begin(); i < pixels.end(); ++i) body(i);
-  });
+  io::for_each_index(stored.pixel_count(), body);
 }
 
 // Our rule's decoding of a stored value: integer data is sRGB-encoded, float

@@ -5,7 +5,8 @@
 //
 // libpng reports errors by longjmp: the functions that call it (read_header,
 // read_rows, write_rows) hold no C++ object that a jump could skip, and their
-// callers turn a failure into fur::Error.
+// callers turn a failure into fur::Error. A PngHandle releases libpng's state
+// however they end.
 
 #include "png_file.hpp"
 
@@ -17,15 +18,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <limits>
+#include <string>
 #include <memory>
 #include <new>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "file_checks.hpp"
+#include "structure_check.hpp"
 
 namespace fur::cli::io {
 namespace {
@@ -47,6 +46,51 @@ struct PngErrors {
 
 void on_warning(png_structp, png_const_charp) {}  // e.g. a bad ancillary chunk: the pixels are whole
 
+// libpng's state for reading or writing one file, with its error message.
+class PngHandle {
+ public:
+  enum class Mode { read, write };
+  explicit PngHandle(Mode mode) : mode_(mode) {
+    png_ = mode == Mode::read ? png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors_, on_error, on_warning)
+                              : png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors_, on_error, on_warning);
+    info_ = png_ ? png_create_info_struct(png_) : nullptr;
+    if (!info_) {
+      release();
+      throw std::bad_alloc();
+    }
+  }
+  ~PngHandle() { release(); }
+  PngHandle(const PngHandle&) = delete;
+  PngHandle& operator=(const PngHandle&) = delete;
+
+  png_structp png() const { return png_; }
+  png_infop info() const { return info_; }
+  std::string message(const char* otherwise) const { return errors_.message[0] ? errors_.message : otherwise; }
+
+ private:
+  void release() {
+    if (mode_ == Mode::read) png_destroy_read_struct(&png_, &info_, nullptr);
+    else png_destroy_write_struct(&png_, &info_);
+  }
+  Mode mode_;
+  PngErrors errors_;
+  png_structp png_ = nullptr;
+  png_infop info_ = nullptr;
+};
+
+// The file's bytes, as libpng asks for them.
+struct ByteReader {
+  const Bytes& bytes;
+  std::size_t at = 0;
+};
+
+void read_bytes_for_png(png_structp png, png_bytep out, png_size_t length) {
+  auto* reader = static_cast<ByteReader*>(png_get_io_ptr(png));
+  if (length > reader->bytes.size() - reader->at) png_error(png, truncated);
+  std::memcpy(out, reader->bytes.data() + reader->at, length);
+  reader->at += length;
+}
+
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
@@ -60,9 +104,9 @@ struct PngLayout {
   int bits = 8, channels = 0;
 };
 
-bool read_header(png_structp png, png_infop info, std::FILE* file, PngLayout& layout) {
+bool read_header(png_structp png, png_infop info, ByteReader& reader, PngLayout& layout) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, file);
+  png_set_read_fn(png, &reader, read_bytes_for_png);
   png_read_info(png, info);
   png_set_expand(png);  // palette to RGB, grey under 8 bits to 8, tRNS to alpha
   if (png_get_bit_depth(png, info) == 16 && kLittleEndian) png_set_swap(png);  // PNG stores big-endian
@@ -79,24 +123,6 @@ bool read_rows(png_structp png, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_image(png, rows);
   return true;
-}
-
-template <typename Sample>
-void scale_into(const std::vector<unsigned char>& data, const PngLayout& layout, StoredPixels& stored) {
-  constexpr double top = std::numeric_limits<Sample>::max();
-  std::vector<float> scale(std::size_t(top) + 1);
-  for (std::size_t code = 0; code < scale.size(); ++code) scale[code] = static_cast<float>(code / top);
-  const auto* samples = reinterpret_cast<const Sample*>(data.data());
-  const int in = layout.channels, out = stored.stride();
-  const bool alpha = stored.layout.alpha;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stored.pixel_count()), [&](const auto& pixels) {
-    for (std::size_t i = pixels.begin(); i < pixels.end(); ++i) {
-      const Sample* from = samples + i * in;
-      float* to = &stored.values[i * out];
-      for (int c = 0; c < out - 1; ++c) to[c] = scale[from[c]];
-      to[out - 1] = alpha ? scale[from[in - 1]] : 1.0f;
-    }
-  });
 }
 
 bool write_rows(png_structp png, png_infop info, std::FILE* file, const PngImage& image, png_bytepp rows) {
@@ -118,31 +144,19 @@ bool write_rows(png_structp png, png_infop info, std::FILE* file, const PngImage
 
 }  // namespace
 
-StoredPixels read_png(const fs::path& path) {
-  const FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) cannot_read(path, std::strerror(errno));
-  PngErrors errors;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw std::bad_alloc();
-  }
+StoredPixels read_png(const fs::path& path, const Bytes& bytes) {
+  const PngHandle handle(PngHandle::Mode::read);
+  ByteReader reader{bytes};
   PngLayout layout;
-  const bool header_read = read_header(png, info, file.get(), layout);
-  std::vector<unsigned char> data;
-  std::vector<png_bytep> rows;
-  bool pixels_read = false;
-  if (header_read && layout.width > 0 && layout.height > 0) {
-    require_within_limit(layout.width, layout.height, path);
-    const std::size_t row_bytes = std::size_t(layout.width) * layout.channels * (layout.bits / 8);
-    data.resize(row_bytes * layout.height);
-    for (png_uint_32 y = 0; y < layout.height; ++y) rows.push_back(data.data() + y * row_bytes);
-    pixels_read = read_rows(png, rows.data());
-  }
-  png_destroy_read_struct(&png, &info, nullptr);
-  if (!header_read || !pixels_read) cannot_read(path, errors.message[0] ? errors.message : "libpng could not read it");
+  if (!read_header(handle.png(), handle.info(), reader, layout))
+    cannot_read(path, handle.message("libpng could not read its header"));
   if (layout.width == 0 || layout.height == 0) cannot_read(path, "the image has no pixels");
+  require_within_limit(layout.width, layout.height, path);
+  const std::size_t row_bytes = std::size_t(layout.width) * layout.channels * (layout.bits / 8);
+  BulkVector<unsigned char> data(row_bytes * layout.height);
+  std::vector<png_bytep> rows;
+  for (png_uint_32 y = 0; y < layout.height; ++y) rows.push_back(data.data() + y * row_bytes);
+  if (!read_rows(handle.png(), rows.data())) cannot_read(path, handle.message("libpng could not read its pixels"));
 
   StoredPixels stored;
   stored.width = static_cast<int>(layout.width), stored.height = static_cast<int>(layout.height);
@@ -151,29 +165,20 @@ StoredPixels read_png(const fs::path& path) {
   stored.layout.alpha = layout.channels == 2 || layout.channels == 4;
   stored.layout.integer = true;
   stored.layout.type = layout.bits == 16 ? "u16" : "u8";
-  stored.layout.code_top = layout.bits == 16 ? 65535 : 255;
-  stored.values.resize(stored.pixel_count() * stored.stride());
-  if (layout.bits == 16) scale_into<std::uint16_t>(data, layout, stored);
-  else scale_into<std::uint8_t>(data, layout, stored);
+  if (layout.bits == 16) store_codes(reinterpret_cast<const std::uint16_t*>(data.data()), layout.channels, stored);
+  else store_codes(data.data(), layout.channels, stored);
   return stored;
 }
 
 void write_png(const fs::path& path, const fs::path& shown_as, const PngImage& image) {
   const FilePtr file(std::fopen(path.c_str(), "wb"));
   if (!file) cannot_write(shown_as, std::strerror(errno));
-  PngErrors errors;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw std::bad_alloc();
-  }
+  const PngHandle handle(PngHandle::Mode::write);
   const std::size_t row_bytes = std::size_t(image.width) * image.channels * (image.bits / 8);
   std::vector<png_bytep> rows;
   for (int y = 0; y < image.height; ++y) rows.push_back(const_cast<png_bytep>(image.samples) + y * row_bytes);
-  const bool written = write_rows(png, info, file.get(), image, rows.data());
-  png_destroy_write_struct(&png, &info);
-  if (!written) cannot_write(shown_as, errors.message[0] ? errors.message : "libpng could not write it");
+  if (!write_rows(handle.png(), handle.info(), file.get(), image, rows.data()))
+    cannot_write(shown_as, handle.message("libpng could not write it"));
   if (std::fflush(file.get()) != 0 || std::ferror(file.get())) cannot_write(shown_as, std::strerror(errno));
 }
 

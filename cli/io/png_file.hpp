@@ -4,13 +4,15 @@
 #include <filesystem>
 
 #include "stored_pixels.hpp"
+#include "structure_check.hpp"
 
 namespace fur::cli::io {
 
-// The samples of a PNG as it stores them (grey or RGB, with alpha if it has
-// one, palettes expanded to RGB): StoredPixels of u8 or u16 codes. Throws
-// fur::Error naming the file when libpng cannot read it whole.
-StoredPixels read_png(const std::filesystem::path& file);
+// The samples of the PNG `file`, whose bytes are `bytes`, as it stores them
+// (grey or RGB, with alpha if it has one, palettes expanded to RGB):
+// StoredPixels of u8 or u16 codes. Throws fur::Error naming the file when
+// libpng cannot read it whole.
+StoredPixels read_png(const std::filesystem::path& file, const Bytes& bytes);
 
 // Samples of 8 or 16 bits (in this machine's byte order), 1 (grey) to 4 (RGBA)
 // channels interleaved, rows top to bottom.

@@ -9,11 +9,9 @@
 #include <string>
 #include <system_error>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "file_checks.hpp"
 #include "image_io.hpp"
+#include "parallel_pixels.hpp"
 #include "png_file.hpp"
 #include "fur/atomic_file.hpp"
 #include "unit_range.hpp"
@@ -74,22 +72,18 @@ class Srgb8Quantiser {
 };
 
 // The integers a PNG stores: colour sRGB-encoded or raw, alpha linear, each
-// clamped to [0,1] and rounded to the nearest of the 2^bits - 1 steps. We
-// quantise here rather than let babl convert floats: babl picks among
-// conversions of different rounding (some truncate) by timing them, and keeps
-// its pick in a cache, so the stored value would depend on the machine and on
-// earlier runs.
+// clamped to [0,1] and rounded to the nearest of the 2^bits - 1 steps, by
+// our own code on every machine (babl, which once converted them, picked
+// among conversions of different rounding by timing them).
 template <typename Sample>
 BulkVector<Sample> png_samples(const fur::Image& image, Encoding encoding) {
   BulkVector<Sample> samples(image.pixels.size());
   static const Srgb8Quantiser srgb8;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size()), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      const bool srgb = encoding == Encoding::srgb && !(image.channels == 4 && i % 4 == 3);  // alpha is linear
-      const float v = io::clamp01(image.pixels[i]);
-      if constexpr (sizeof(Sample) == 1) samples[i] = srgb ? srgb8(v) : quantised<Sample>(v, false);
-      else samples[i] = quantised<Sample>(v, srgb);
-    }
+  io::for_each_index(samples.size(), [&](std::size_t i) {
+    const bool srgb = encoding == Encoding::srgb && !(image.channels == 4 && i % 4 == 3);  // alpha is linear
+    const float v = io::clamp01(image.pixels[i]);
+    if constexpr (sizeof(Sample) == 1) samples[i] = srgb ? srgb8(v) : quantised<Sample>(v, false);
+    else samples[i] = quantised<Sample>(v, srgb);
   });
   return samples;
 }

@@ -6,12 +6,10 @@
 #include <limits>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "file_checks.hpp"
 #include "gegl_session.hpp"
 #include "log_capture.hpp"
+#include "parallel_pixels.hpp"
 #include "png_file.hpp"
 #include "radiance.hpp"
 #include "structure_check.hpp"
@@ -62,12 +60,14 @@ StoredLayout layout_of(const Babl* format) {
 // Throws unless the file is safe to hand to its loader: its structure is whole
 // where that needs checking. This comes before the loader is made, as a
 // loader may read the header as soon as it has a path.
+void require_whole(const StructureCheck& check, const fs::path& file) {
+  require_within_limit(check.width, check.height, file);
+  if (!check.damage.empty()) cannot_read(file, check.damage);
+  if (check.width == 0 || check.height == 0) cannot_read(file, "the image has no pixels");
+}
+
 void require_sound_structure(FileFormat format, const fs::path& file) {
-  if (const auto check = check_structure(format, file)) {
-    require_within_limit(check->width, check->height, file);
-    if (!check->damage.empty()) cannot_read(file, check->damage);
-    if (check->width == 0 || check->height == 0) cannot_read(file, "the image has no pixels");
-  }
+  if (const auto check = check_structure(format, file)) require_whole(*check, file);
 }
 
 // The format's own loader, not gegl:load: that one picks a loader from a
@@ -110,49 +110,17 @@ bool is_plain_grey_or_rgb(const Babl* format) {
   return model == grey || model == grey + "A" || model == rgb || model == rgb + "A";
 }
 
-// code / top, the value of an integer sample: for 8 and 16 bits from a table
-// of every code (the same floats as the division, several times faster).
-template <typename Sample>
-class SampleScale {
- public:
-  static constexpr double top = std::numeric_limits<Sample>::max();
-  SampleScale() {
-    if constexpr (sizeof(Sample) <= 2)
-      for (std::size_t code = 0; code <= static_cast<std::size_t>(top); ++code) table_.push_back(divide(code));
-  }
-  float operator()(Sample code) const {
-    if constexpr (sizeof(Sample) <= 2) return table_[code];
-    else return divide(code);
-  }
-
- private:
-  static float divide(double code) { return static_cast<float>(code / top); }
-  std::vector<float> table_;
-};
-
 // Integer samples exactly as the loader stores them (babl copies, not
-// converts), scaled here to [0,1] and laid out as StoredPixels holds them.
-// babl's own integer-to-float conversion of 8-bit RGBA builds a lookup table
-// of 2^24 colours the first time it runs (about 350 MB and seconds), and
-// which conversion it runs is chosen by timing.
+// converts), scaled by store_codes. babl's own integer-to-float conversion of
+// 8-bit RGBA builds a lookup table of 2^24 colours the first time it runs
+// (about 350 MB and seconds), and which conversion it runs is chosen by timing.
 template <typename Sample>
 void read_as_stored(GeglBuffer* buffer, const Babl* format, StoredPixels& stored) {
   const int components = babl_format_get_n_components(format);
   BulkVector<Sample> samples(stored.pixel_count() * components);
   gegl_buffer_get(buffer, gegl_buffer_get_extent(buffer), 1.0, format, samples.data(),
                   GEGL_AUTO_ROWSTRIDE, GEGL_ABYSS_NONE);
-  const SampleScale<Sample> scale;
-  if constexpr (sizeof(Sample) <= 2) stored.layout.code_top = static_cast<unsigned>(scale.top);
-  const int stride = stored.stride();
-  const int colours = stride - 1;  // the stored layout's last channel is alpha
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stored.pixel_count()), [&](const auto& pixels) {
-    for (std::size_t i = pixels.begin(); i < pixels.end(); ++i) {
-      const Sample* in = &samples[i * components];
-      float* out = &stored.values[i * stride];
-      for (int c = 0; c < colours; ++c) out[c] = scale(in[c]);
-      out[colours] = stored.layout.alpha ? scale(in[colours]) : 1.0f;
-    }
-  });
+  store_codes(samples.data(), components, stored);
 }
 
 void read_values(GeglBuffer* buffer, StoredPixels& stored) {
@@ -170,6 +138,36 @@ void read_values(GeglBuffer* buffer, StoredPixels& stored) {
 
 }  // namespace
 
+// code / top, the value of an integer sample: for 8 and 16 bits from a table
+// of every code (the same floats as the division, several times faster).
+template <typename Sample>
+void store_codes(const Sample* samples, int components, StoredPixels& stored) {
+  constexpr double top = std::numeric_limits<Sample>::max();
+  std::vector<float> table;
+  if constexpr (sizeof(Sample) <= 2) {
+    for (std::size_t code = 0; code <= static_cast<std::size_t>(top); ++code)
+      table.push_back(static_cast<float>(code / top));
+    stored.layout.code_top = static_cast<unsigned>(top);
+  }
+  const auto scale = [&](Sample code) {
+    if constexpr (sizeof(Sample) <= 2) return table[code];
+    else return static_cast<float>(code / top);
+  };
+  const int stride = stored.stride();
+  const int colours = stride - 1;  // the stored layout's last channel is alpha
+  stored.values.resize(stored.pixel_count() * stride);
+  for_each_index(stored.pixel_count(), [&](std::size_t i) {
+    const Sample* in = samples + i * components;
+    float* out = &stored.values[i * stride];
+    for (int c = 0; c < colours; ++c) out[c] = scale(in[c]);
+    out[colours] = stored.layout.alpha ? scale(in[components - 1]) : 1.0f;
+  });
+}
+
+template void store_codes(const std::uint8_t*, int, StoredPixels&);
+template void store_codes(const std::uint16_t*, int, StoredPixels&);
+template void store_codes(const std::uint32_t*, int, StoredPixels&);
+
 StoredPixels read_stored(const fs::path& file) {
   require_readable_file(file);
   StoredPixels stored;
@@ -179,8 +177,12 @@ StoredPixels read_stored(const fs::path& file) {
   if (stored.format == FileFormat::rgbe) return read_radiance(file);
   if (stored.format == FileFormat::exr)
     if (std::optional<StoredPixels> read = read_openexr(file)) return std::move(*read);
+  if (stored.format == FileFormat::png) {  // the bytes checked are the bytes decoded
+    const Bytes bytes = read_bytes(file);
+    require_whole(check_png(bytes), file);
+    return read_png(file, bytes);
+  }
   require_sound_structure(stored.format, file);
-  if (stored.format == FileFormat::png) return read_png(file);
 
   const GeglFileLock lock;
   LogCapture capture;

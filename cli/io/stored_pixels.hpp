@@ -42,13 +42,20 @@ struct StoredPixels {
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }
 };
 
+// Integer samples (`components` a pixel, grey or RGB then alpha as
+// `stored.layout` says) as StoredPixels holds them: code / top, alpha 1 where
+// there is none; code_top set for 8- and 16-bit samples. stored's size and
+// layout are set already.
+template <typename Sample>
+void store_codes(const Sample* samples, int components, StoredPixels& stored);
+
 // Throws fur::Error naming the file when it cannot be read whole.
 StoredPixels read_stored(const std::filesystem::path& file);
 
 // An OpenEXR file of plain R, G, B or Y channels (and A), half or float, or
 // of luminance and chroma, read by the OpenEXR library (io/exr_file.cpp);
 // nothing for other OpenEXR files, which GEGL's loader reads. Plain files
-// give the values that loader gives, in a fifth of the time (0.05 against
+// give the values that loader gives, in under a third of the time (0.07 against
 // 0.25 s for a 1-megapixel photo); luminance and chroma it cannot read.
 std::optional<StoredPixels> read_openexr(const std::filesystem::path& file);
 

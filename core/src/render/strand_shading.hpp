@@ -10,9 +10,8 @@
 namespace fur {
 
 // Radiance toward the camera at every path point (phantom points stay black;
-// every other point and the tip shaded, the points between their
-// neighbours' mean),
-// from the shading model, the strand's colour (the colour map at its root, or
+// every other point and the tip shaded, the points between their neighbours'
+// mean), from the shading model, the strand's colour (the colour map at its root, or
 // the model's default_fur_color) varied per strand (strand_variation), the
 // lights (a few chosen per point in proportion to their energy) and the fur
 // shadows, which the model sees as each light's transmittance through the fur.
