@@ -146,5 +146,29 @@ TEST(FurGrow, AJobThatWouldNotFitIsRefusedWithTheEstimate) {
   EXPECT_TRUE(std::filesystem::exists(hair));
 }
 
+// When the photo's planes are most of the estimate (a 1500x1500 photo with
+// little fur: about 330 MiB of images against some 40 MiB of strands, shadow
+// maps and samples), the refusal says so and asks for a smaller photo, as
+// fewer strands would not make it fit.
+TEST(FurGrow, APhotoTooBigForMemoryIsRefusedAskingForASmallerOne) {
+  test::ScratchDir dir;
+  const int size = 1500;
+  Image photo(size, size, 3, 0.5f), mask(size, size, 1, 0.0f);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) mask.at(x, y) = std::hypot(x - size / 2, y - size / 2) < size / 3 ? 1.0f : 0.0f;
+  auto input = dir.file("big.png"), mask_file = dir.file("mask.pgm"), out = dir.file("r.png");
+  test::write_sample(input, photo, SampleFormat::png8);
+  test::write_sample(mask_file, mask, SampleFormat::pgm, test::SampleValues::stored);
+  setenv("FUR_MEMORY_LIMIT", "200M", 1);
+  test::FurRun render = test::run_fur({"render", input.string(), "--mask", mask_file.string(), "-o", out.string(),
+                                       "--set", "hair_density=2000", "--set", "light_count=4"});
+  unsetenv("FUR_MEMORY_LIMIT");
+  EXPECT_EQ(render.exit_code, 1) << render.err;
+  EXPECT_NE(render.err.find("strands on the 1500x1500 photo would need about"), std::string::npos) << render.err;
+  EXPECT_NE(render.err.find("more than the 200 MiB available; scale the photo down"), std::string::npos)
+      << render.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace fur

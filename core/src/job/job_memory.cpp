@@ -65,10 +65,19 @@ JobMemory render_memory(const FurJob& job, std::uint64_t strands, std::size_t li
 
 void check_render_fits(const FurJob& job, const DepthField& field, std::size_t lights) {
   const GrowthEstimate growth = estimate_growth(field, job.maps, job.settings.grow);
-  check_memory(render_memory(job, growth.strands, lights),
-               "hair_density " + std::to_string(static_cast<long long>(job.settings.grow.hair_density)) +
-                   " grows " + std::to_string(growth.strands) + " strands; rendering them",
-               "lower hair_density, hair_segments or samples");
+  const JobMemory need = render_memory(job, growth.strands, lights);
+  const std::string strands = std::to_string(growth.strands) + " strands";
+  // A big photo's planes can outweigh the fur: then fewer strands would not help.
+  if (need.pixels > need.total() / 2)
+    check_memory(need,
+                 "rendering " + strands + " on the " + std::to_string(job.photo.width) + "x" +
+                     std::to_string(job.photo.height) + " photo",
+                 "scale the photo down (its images take most of it)");
+  else
+    check_memory(need,
+                 "hair_density " + std::to_string(static_cast<long long>(job.settings.grow.hair_density)) +
+                     " grows " + strands + "; rendering them",
+                 "lower hair_density, hair_segments or samples");
 }
 
 }  // namespace fur
