@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
 
+#include "albedo/bright_spots.hpp"
 #include "albedo/push_pull.hpp"
 #include "coloured_scenes.hpp"
 #include "fur/add_fur.hpp"
@@ -66,6 +67,29 @@ TEST(PushPull, FillsHolesFromTheirSurroundingsAndKeepsWhatIsKnown) {
   // Half known: half its own value, half the surroundings'.
   weights.at(30, 10) = 0.5f, image.at(30, 10, 0) = 0.3f;
   EXPECT_NEAR(push_pull_fill(image, weights).at(30, 10, 0), 0.5f * 0.3f + 0.5f * 0.7f, 0.02f);
+}
+
+// Highlights grow by the margin into squares (a pixel is a spot when a
+// highlight lies within `margin` of it in x and in y), clipped by the frame
+// and by the mask: checked against that rule pixel by pixel, on a frame wide
+// enough for the column pass's strips of 256 to meet between two highlights.
+TEST(BrightSpots, HighlightsGrowByTheMarginIntoSquaresInsideTheMask) {
+  const int w = 600, h = 40, margin = 3;
+  Image mask(w, h, 1, 1.0f), luminance(w, h, 1, 0.0f), excess(w, h, 1, 0.0f);
+  const glm::ivec2 highlights[] = {{0, 0}, {255, 10}, {256, 30}, {400, 20}, {599, 39}};
+  for (const glm::ivec2 p : highlights) luminance.at(p.x, p.y) = 1.0f;
+  for (int y = 0; y < h; ++y) mask.at(402, y) = 0.0f;
+  const Image spots = find_bright_spots(excess, luminance, mask, 0.5f, margin);
+  int count = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      bool near = false;
+      for (const glm::ivec2 p : highlights) near |= std::abs(p.x - x) <= margin && std::abs(p.y - y) <= margin;
+      const float expected = near && x != 402 ? 1.0f : 0.0f;
+      ASSERT_EQ(spots.at(x, y), expected) << x << ", " << y;
+      count += expected > 0.0f;
+    }
+  EXPECT_EQ(count, 16 + 49 + 49 + 42 + 16);
 }
 
 TEST(ObjectReflectance, WhiteUnderOrangeLightIsWhiteAndUnshaded) {

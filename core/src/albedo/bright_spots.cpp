@@ -47,29 +47,46 @@ Pixels small_regions(const Pixels& candidate, const Image& mask, double largest)
   return keep;
 }
 
-// Distance along a line to the nearest set value, capped at `cap`: one sweep
-// each way.
-void line_distance(const std::uint8_t* set, std::size_t stride, int n, int cap, std::vector<int>& out) {
-  out.assign(n, cap);
-  int d = cap;
-  for (int i = 0; i < n; ++i) out[i] = d = set[i * stride] ? 0 : std::min(d + 1, cap);
-  d = cap;
-  for (int i = n - 1; i >= 0; --i) out[i] = std::min(out[i], d = set[i * stride] ? 0 : std::min(d + 1, cap));
+// The distance from a set pixel, counted down a line and capped past `margin`:
+// what a sweep carries from one pixel to the next.
+int next_distance(int d, bool set, int margin) { return set ? 0 : std::min(d + 1, margin + 1); }
+
+// `out` (all 0 before): 1 where a set pixel of `set` lies at most `margin`
+// columns to the left or right. Right and then left along each row.
+void grow_rows(const Pixels& set, int w, int h, int margin, Pixels& out) {
+  for_each_row(h, [&](int y) {
+    const std::size_t row = std::size_t(y) * w;
+    int d = margin + 1;
+    for (int x = 0; x < w; ++x) out[row + x] = (d = next_distance(d, set[row + x], margin)) <= margin;
+    d = margin + 1;
+    for (int x = w - 1; x >= 0; --x) out[row + x] |= (d = next_distance(d, set[row + x], margin)) <= margin;
+  });
+}
+
+// The same for `margin` rows above or below: down and then up the columns,
+// a strip of neighbouring ones at a time, row after row of the strip. Column
+// by column, every value was on a cache line of its own (at 48 megapixels
+// the grown spots took 1.7 s of CPU).
+void grow_columns(const Pixels& set, int w, int h, int margin, Pixels& out) {
+  constexpr int kStrip = 256;
+  tbb::parallel_for(0, (w + kStrip - 1) / kStrip, [&](int strip) {
+    const int x0 = strip * kStrip, n = std::min(w, x0 + kStrip) - x0;
+    std::vector<int> d(n, margin + 1);
+    const auto sweep = [&](int y) {
+      const std::size_t at = std::size_t(y) * w + x0;
+      for (int k = 0; k < n; ++k) out[at + k] |= (d[k] = next_distance(d[k], set[at + k], margin)) <= margin;
+    };
+    for (int y = 0; y < h; ++y) sweep(y);
+    std::fill(d.begin(), d.end(), margin + 1);
+    for (int y = h - 1; y >= 0; --y) sweep(y);
+  });
 }
 
 // Grows the set by `margin` pixels in every direction (a square), rows then columns.
 Pixels grow(const Pixels& set, int w, int h, int margin) {
-  Pixels rows(set.size()), out(set.size());
-  for_each_row(h, [&](int y) {
-    std::vector<int> d;
-    line_distance(&set[std::size_t(y) * w], 1, w, margin + 1, d);
-    for (int x = 0; x < w; ++x) rows[std::size_t(y) * w + x] = d[x] <= margin;
-  });
-  tbb::parallel_for(0, w, [&](int x) {
-    std::vector<int> d;
-    line_distance(&rows[x], w, h, margin + 1, d);
-    for (int y = 0; y < h; ++y) out[std::size_t(y) * w + x] = d[y] <= margin;
-  });
+  Pixels rows(set.size(), 0), out(set.size(), 0);
+  grow_rows(set, w, h, margin, rows);
+  grow_columns(rows, w, h, margin, out);
   return out;
 }
 

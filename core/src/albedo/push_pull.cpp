@@ -46,6 +46,7 @@ void fill_from(Level& fine, const Image& coarse) {
   for_each_row(fine.color.height, [&](int y) {
     for (int x = 0; x < fine.color.width; ++x) {
       const float known = std::clamp(fine.weight.at(x, y), 0.0f, 1.0f);
+      if (known >= 1.0f) continue;  // keeps its colour: the coarse level's share is 0
       // Fine pixel centre (x + 0.5) is coarse world position (x + 0.5) / 2.
       const float cx = (x + 0.5f) * 0.5f, cy = (y + 0.5f) * 0.5f;
       for (int c = 0; c < fine.color.channels; ++c)
