@@ -63,7 +63,8 @@ int run_render() {
                        .settings = job.settings,
                        .color_map = color_map.empty() ? nullptr : &color_map,
                        .light_probe = probe.empty() ? nullptr : &probe};
-  const FurResult fur = add_fur(fur_job, line.progress());
+  FurResult fur = add_fur(fur_job, line.progress());
+  fur.photo_colors = Image{};  // not written: let go before the composite's peak (0.55 GiB at 48 megapixels)
   const Image result = composite_result(fur_job, fur, background);
   line.finish();
 
