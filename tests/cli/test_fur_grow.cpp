@@ -147,9 +147,10 @@ TEST(FurGrow, AJobThatWouldNotFitIsRefusedWithTheEstimate) {
 }
 
 // When the photo's planes are most of the estimate (a 1500x1500 photo with
-// little fur: about 330 MiB of images against some 40 MiB of strands, shadow
-// maps and samples), the refusal says so and asks for a smaller photo, as
-// fewer strands would not make it fit.
+// 503 strands: 352 MiB of images against 90 MiB of shadow maps and 18 MiB of
+// camera samples), the refusal says so and asks for a smaller photo, as fewer
+// strands would not make it fit. One thread, as each thread's samples count:
+// on 64 cores they alone would outweigh the images.
 TEST(FurGrow, APhotoTooBigForMemoryIsRefusedAskingForASmallerOne) {
   test::ScratchDir dir;
   const int size = 1500;
@@ -161,7 +162,7 @@ TEST(FurGrow, APhotoTooBigForMemoryIsRefusedAskingForASmallerOne) {
   test::write_sample(mask_file, mask, SampleFormat::pgm, test::SampleValues::stored);
   setenv("FUR_MEMORY_LIMIT", "200M", 1);
   test::FurRun render = test::run_fur({"render", input.string(), "--mask", mask_file.string(), "-o", out.string(),
-                                       "--set", "hair_density=2000", "--set", "light_count=4"});
+                                       "--set", "hair_density=2000", "--set", "light_count=4", "--threads", "1"});
   unsetenv("FUR_MEMORY_LIMIT");
   EXPECT_EQ(render.exit_code, 1) << render.err;
   EXPECT_NE(render.err.find("strands on the 1500x1500 photo would need about"), std::string::npos) << render.err;

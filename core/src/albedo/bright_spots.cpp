@@ -64,13 +64,11 @@ void grow_rows(const Pixels& set, int w, int h, int margin, Pixels& out) {
 }
 
 // The same for `margin` rows above or below: down and then up the columns,
-// a strip of neighbouring ones at a time, row after row of the strip. Column
-// by column, every value was on a cache line of its own (at 48 megapixels
-// the grown spots took 1.7 s of CPU).
+// by strips (column by column, at 48 megapixels the grown spots took 1.7 s
+// of CPU).
 void grow_columns(const Pixels& set, int w, int h, int margin, Pixels& out) {
-  constexpr int kStrip = 256;
-  tbb::parallel_for(0, (w + kStrip - 1) / kStrip, [&](int strip) {
-    const int x0 = strip * kStrip, n = std::min(w, x0 + kStrip) - x0;
+  for_each_column_strip(w, [&](int x0, int x1) {
+    const int n = x1 - x0;
     std::vector<int> d(n, margin + 1);
     const auto sweep = [&](int y) {
       const std::size_t at = std::size_t(y) * w + x0;

@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "common/parallel.hpp"
+
 namespace fur {
 namespace {
 
@@ -50,9 +52,7 @@ Image distance_to_silhouette(const Image& mask) {
   // the nearest outside pixel, found by one scan down and one up. The scans go
   // row by row over strips of columns, so memory is read in order.
   Image squared(w, h, 1);
-  constexpr int kStrip = 256;
-  tbb::parallel_for(0, (w + kStrip - 1) / kStrip, [&](int strip) {
-    const int x0 = strip * kStrip, x1 = std::min(w, x0 + kStrip);
+  for_each_column_strip(w, [&](int x0, int x1) {
     for (int y = 0; y < h; ++y)
       for (int x = x0; x < x1; ++x) {
         float above = y > 0 ? squared.at(x, y - 1) : 0.0f;  // here: the run length, not squared

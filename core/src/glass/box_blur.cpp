@@ -6,6 +6,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "common/parallel.hpp"
+
 namespace fur {
 namespace {
 
@@ -31,9 +33,8 @@ void box_line(float* line, int n, std::size_t stride, int r, std::vector<float>&
 void box_columns(Image& image, int r) {
   const std::size_t row = static_cast<std::size_t>(image.channels) * image.width;
   const int n = image.height;
-  constexpr std::size_t kStrip = 256;  // floats
-  tbb::parallel_for(std::size_t(0), (row + kStrip - 1) / kStrip, [&](std::size_t strip) {
-    const std::size_t x0 = strip * kStrip, w = std::min(row, x0 + kStrip) - x0;
+  for_each_column_strip(row, [&](std::size_t x0, std::size_t x1) {
+    const std::size_t w = x1 - x0;
     std::vector<float> copy(w * n);
     for (int y = 0; y < n; ++y) std::copy_n(&image.pixels[y * row + x0], w, &copy[y * w]);
     const auto at = [&](int y) { return &copy[std::clamp(y, 0, n - 1) * w]; };

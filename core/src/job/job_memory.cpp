@@ -67,17 +67,16 @@ void check_render_fits(const FurJob& job, const DepthField& field, std::size_t l
   const GrowthEstimate growth = estimate_growth(field, job.maps, job.settings.grow);
   const JobMemory need = render_memory(job, growth.strands, lights);
   const std::string strands = std::to_string(growth.strands) + " strands";
+  std::string what = "hair_density " + std::to_string(static_cast<long long>(job.settings.grow.hair_density)) +
+                     " grows " + strands + "; rendering them";
+  std::string advice = "lower hair_density, hair_segments or samples";
   // A big photo's planes can outweigh the fur: then fewer strands would not help.
-  if (need.pixels > need.total() / 2)
-    check_memory(need,
-                 "rendering " + strands + " on the " + std::to_string(job.photo.width) + "x" +
-                     std::to_string(job.photo.height) + " photo",
-                 "scale the photo down (its images take most of it)");
-  else
-    check_memory(need,
-                 "hair_density " + std::to_string(static_cast<long long>(job.settings.grow.hair_density)) +
-                     " grows " + strands + "; rendering them",
-                 "lower hair_density, hair_segments or samples");
+  if (need.pixels > need.total() / 2) {
+    what = "rendering " + strands + " on the " + std::to_string(job.photo.width) + "x" +
+           std::to_string(job.photo.height) + " photo";
+    advice = "scale the photo down (its images take most of it)";
+  }
+  check_memory(need, what, advice);
 }
 
 }  // namespace fur
